@@ -1,0 +1,11 @@
+# libmps: every concept folder below contributes its sources; one shared library.
+file(GLOB_RECURSE MPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(mps SHARED ${MPS_SOURCES})
+target_include_directories(mps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mps
+    PUBLIC Eigen3::Eigen fmt::fmt
+    PRIVATE yaml-cpp ${VTK_LIBRARIES})
+if(OpenMP_CXX_FOUND)
+    target_link_libraries(mps PUBLIC OpenMP::OpenMP_CXX)
+endif()
+vtk_module_autoinit(TARGETS mps MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,594 @@
+#include "core/Dictionary.hpp"
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+
+#include <fmt/core.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace mps {
+
+// ---- Range -------------------------------------------------------------------------------------
+
+bool Range::contains(double v) const {
+    if (lower && (lowerOpen ? !(v > *lower) : !(v >= *lower))) {
+        return false;
+    }
+    if (upper && (upperOpen ? !(v < *upper) : !(v <= *upper))) {
+        return false;
+    }
+    return true;
+}
+
+std::string Range::describe() const {
+    if (lower && upper) {
+        return fmt::format("in {}{}, {}{}", lowerOpen ? "(" : "[", *lower, *upper, upperOpen ? ")" : "]");
+    }
+    if (lower) {
+        return fmt::format("{} {}", lowerOpen ? ">" : ">=", *lower);
+    }
+    if (upper) {
+        return fmt::format("{} {}", upperOpen ? "<" : "<=", *upper);
+    }
+    return "any number";
+}
+
+// ---- shared state of one file ------------------------------------------------------------------
+
+struct Dictionary::Shared {
+    std::string fileName;
+    // Key paths that were read or asked for; keys of a level outside this set are unknown.
+    std::set<std::string> known;
+    // Per dictionary path, the keys known there, in the order first asked (for error listings).
+    std::map<std::string, std::vector<std::string>> knownByLevel;
+    struct Echo {
+        std::string path;
+        std::string value;
+        bool defaulted;
+    };
+    std::vector<Echo> echo;
+};
+
+namespace {
+
+std::string markText(const std::string& file, const YAML::Mark& mark) {
+    if (mark.is_null()) {
+        return file;
+    }
+    return fmt::format("{}:{}:{}", file, mark.line + 1, mark.column + 1);
+}
+
+std::string describeNode(const YAML::Node& node) {
+    switch (node.Type()) {
+    case YAML::NodeType::Null:
+        return "nothing";
+    case YAML::NodeType::Scalar:
+        return fmt::format("'{}'", node.Scalar());
+    case YAML::NodeType::Sequence:
+        return "a list";
+    case YAML::NodeType::Map:
+        return "a dictionary";
+    default:
+        return "an undefined value";
+    }
+}
+
+// Levenshtein distance, for "did you mean" on misspelt keys and names.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// Duplicate keys are almost always a mistake (yaml-cpp keeps one silently): reject them.
+void checkDuplicateKeys(const YAML::Node& node, const std::string& file) {
+    if (node.IsMap()) {
+        std::set<std::string> seen;
+        for (const auto& kv : node) {
+            const std::string key = kv.first.Scalar();
+            if (!seen.insert(key).second) {
+                throw Error(fmt::format("{}: duplicate key '{}'", markText(file, kv.first.Mark()), key));
+            }
+            checkDuplicateKeys(kv.second, file);
+        }
+    } else if (node.IsSequence()) {
+        for (const auto& item : node) {
+            checkDuplicateKeys(item, file);
+        }
+    }
+}
+
+template <class T>
+std::string valueText(const T& v) {
+    if constexpr (std::is_same_v<T, bool>) {
+        return v ? "true" : "false";
+    } else if constexpr (std::is_same_v<T, std::string>) {
+        return v;
+    } else if constexpr (std::is_arithmetic_v<T>) {
+        return fmt::format("{}", v);
+    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+        std::string s = "[";
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            s += (k ? ", " : "") + v[k];
+        }
+        return s + "]";
+    } else {
+        std::string s = "[";
+        for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(v.size()); ++k) {
+            s += fmt::format("{}{}", k ? ", " : "", v[k]);
+        }
+        return s + "]";
+    }
+}
+
+} // namespace
+
+// ---- construction ------------------------------------------------------------------------------
+
+Dictionary::Dictionary(std::shared_ptr<Shared> shared, std::unique_ptr<YAML::Node> node,
+                       std::string path)
+    : shared_(std::move(shared)), node_(std::move(node)), path_(std::move(path)) {}
+
+Dictionary::Dictionary(const Dictionary& other)
+    : shared_(other.shared_), node_(std::make_unique<YAML::Node>(*other.node_)),
+      path_(other.path_) {}
+
+Dictionary& Dictionary::operator=(const Dictionary& other) {
+    if (this != &other) {
+        shared_ = other.shared_;
+        node_ = std::make_unique<YAML::Node>(*other.node_);
+        path_ = other.path_;
+    }
+    return *this;
+}
+
+Dictionary::Dictionary(Dictionary&&) noexcept = default;
+Dictionary& Dictionary::operator=(Dictionary&&) noexcept = default;
+Dictionary::~Dictionary() = default;
+
+namespace {
+std::unique_ptr<YAML::Node> parse(const std::string& text, const std::string& displayName) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(fmt::format("{}: YAML syntax error: {}", markText(displayName, e.mark), e.msg));
+    }
+    if (root.IsNull()) {
+        root = YAML::Node(YAML::NodeType::Map); // an empty file is an empty dictionary
+    }
+    if (!root.IsMap()) {
+        throw Error(fmt::format("{}: expected a dictionary (key: value lines) at top level, got {}",
+                                markText(displayName, root.Mark()), describeNode(root)));
+    }
+    checkDuplicateKeys(root, displayName);
+    return std::make_unique<YAML::Node>(root);
+}
+} // namespace
+
+Dictionary Dictionary::fromString(const std::string& text, const std::string& displayName) {
+    auto shared = std::make_shared<Shared>();
+    shared->fileName = displayName;
+    return Dictionary(shared, parse(text, displayName), "");
+}
+
+Dictionary Dictionary::fromFile(const std::filesystem::path& file, const std::string& displayName) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        throw Error(fmt::format("cannot open dictionary {}{}", displayName,
+                                std::filesystem::exists(file) ? " (permission denied?)"
+                                                              : ": file not found"));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return fromString(text.str(), displayName);
+}
+
+Dictionary Dictionary::fromFile(const std::filesystem::path& file) {
+    return fromFile(file, file.string());
+}
+
+// ---- lookup ------------------------------------------------------------------------------------
+
+const std::string& Dictionary::fileName() const { return shared_->fileName; }
+const std::string& Dictionary::keyPath() const { return path_; }
+
+std::string Dictionary::childPath(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+}
+
+YAML::Node Dictionary::child(const std::string& key) const {
+    if (node_->IsMap()) {
+        for (const auto& kv : *node_) {
+            if (kv.first.Scalar() == key) {
+                return kv.second;
+            }
+        }
+    }
+    return YAML::Node(YAML::NodeType::Undefined);
+}
+
+std::string Dictionary::location() const { return markText(fileName(), node_->Mark()); }
+
+std::string Dictionary::location(const std::string& key) const {
+    const YAML::Node value = child(key);
+    if (value.IsDefined() && !value.IsNull()) {
+        return markText(fileName(), value.Mark());
+    }
+    if (node_->IsMap()) {
+        for (const auto& kv : *node_) {
+            if (kv.first.Scalar() == key) {
+                return markText(fileName(), kv.first.Mark());
+            }
+        }
+    }
+    return location();
+}
+
+void Dictionary::fail(const std::string& key, const std::string& message) const {
+    if (key.empty()) {
+        const std::string where = path_.empty() ? "" : fmt::format("'{}': ", path_);
+        throw Error(fmt::format("{}: {}{}", location(), where, message));
+    }
+    throw Error(fmt::format("{}: key '{}': {}", location(key), childPath(key), message));
+}
+
+void Dictionary::markRead(const std::string& key, const std::string& value, bool defaulted) const {
+    const std::string path = childPath(key);
+    if (shared_->known.insert(path).second) {
+        shared_->knownByLevel[path_].push_back(key);
+    }
+    if (!value.empty() || defaulted) {
+        shared_->echo.push_back({path, value, defaulted});
+    }
+}
+
+bool Dictionary::found(const std::string& key) const {
+    const std::string path = childPath(key);
+    if (shared_->known.insert(path).second) {
+        shared_->knownByLevel[path_].push_back(key);
+    }
+    return child(key).IsDefined();
+}
+
+bool Dictionary::isDict(const std::string& key) const { return found(key) && child(key).IsMap(); }
+
+std::vector<std::string> Dictionary::keys() const {
+    std::vector<std::string> out;
+    if (node_->IsMap()) {
+        for (const auto& kv : *node_) {
+            out.push_back(kv.first.Scalar());
+        }
+    }
+    return out;
+}
+
+YAML::Node Dictionary::required(const std::string& key) const {
+    YAML::Node value = child(key);
+    if (!value.IsDefined()) {
+        const std::string where = path_.empty() ? "" : fmt::format(" in '{}'", path_);
+        throw Error(fmt::format("{}: missing required key '{}'{}", location(), childPath(key), where));
+    }
+    return value;
+}
+
+// ---- typed conversion --------------------------------------------------------------------------
+
+namespace {
+
+template <class T>
+struct TypeName;
+template <>
+struct TypeName<double> {
+    static constexpr const char* text = "a number";
+};
+template <>
+struct TypeName<int> {
+    static constexpr const char* text = "an integer";
+};
+template <>
+struct TypeName<long> {
+    static constexpr const char* text = "an integer";
+};
+template <>
+struct TypeName<bool> {
+    static constexpr const char* text = "true or false";
+};
+template <>
+struct TypeName<std::string> {
+    static constexpr const char* text = "a string";
+};
+
+// Convert one scalar node, or return nothing (the caller reports the error with its context).
+template <class T>
+std::optional<T> convertScalar(const YAML::Node& node) {
+    if (!node.IsScalar()) {
+        return std::nullopt;
+    }
+    if constexpr (std::is_same_v<T, std::string>) {
+        return node.Scalar();
+    } else {
+        T value;
+        if (!YAML::convert<T>::decode(node, value)) {
+            return std::nullopt;
+        }
+        if constexpr (std::is_floating_point_v<T>) {
+            if (!std::isfinite(value)) {
+                return std::nullopt; // .nan and .inf are never valid input
+            }
+        }
+        return value;
+    }
+}
+
+} // namespace
+
+template <class T>
+T Dictionary::get(const std::string& key) const {
+    const YAML::Node node = required(key);
+    T value{};
+    if constexpr (std::is_same_v<T, Vector<2>> || std::is_same_v<T, Vector<3>>) {
+        constexpr int n = T::RowsAtCompileTime;
+        if (!node.IsSequence() || node.size() != static_cast<std::size_t>(n)) {
+            fail(key, fmt::format("expected a list of {} numbers [x, y{}], got {}", n,
+                                  n == 3 ? ", z" : "", describeNode(node)));
+        }
+        for (int k = 0; k < n; ++k) {
+            auto c = convertScalar<double>(node[k]);
+            if (!c) {
+                fail(key, fmt::format("expected a number as component {}, got {}", k + 1,
+                                      describeNode(node[k])));
+            }
+            value[k] = *c;
+        }
+    } else if constexpr (std::is_same_v<T, std::vector<double>> ||
+                         std::is_same_v<T, std::vector<std::string>>) {
+        using Item = typename T::value_type;
+        if (!node.IsSequence()) {
+            fail(key, fmt::format("expected a list, got {}", describeNode(node)));
+        }
+        for (std::size_t k = 0; k < node.size(); ++k) {
+            auto c = convertScalar<Item>(node[k]);
+            if (!c) {
+                fail(key, fmt::format("expected {} as item {}, got {}", TypeName<Item>::text, k + 1,
+                                      describeNode(node[k])));
+            }
+            value.push_back(*c);
+        }
+    } else {
+        auto c = convertScalar<T>(node);
+        if (!c) {
+            fail(key, fmt::format("expected {}, got {}", TypeName<T>::text, describeNode(node)));
+        }
+        value = *c;
+    }
+    markRead(key, valueText(value), false);
+    return value;
+}
+
+template <class T>
+T Dictionary::getOrDefault(const std::string& key, const T& defaultValue) const {
+    if (!found(key)) {
+        markRead(key, valueText(defaultValue), true);
+        return defaultValue;
+    }
+    return get<T>(key);
+}
+
+double Dictionary::get(const std::string& key, const Range& range) const {
+    const double v = get<double>(key);
+    if (!range.contains(v)) {
+        fail(key, fmt::format("value {} out of range: must be {}", v, range.describe()));
+    }
+    return v;
+}
+
+int Dictionary::getInt(const std::string& key, const Range& range) const {
+    const int v = get<int>(key);
+    if (!range.contains(v)) {
+        fail(key, fmt::format("value {} out of range: must be {}", v, range.describe()));
+    }
+    return v;
+}
+
+double Dictionary::getOrDefault(const std::string& key, double defaultValue,
+                                const Range& range) const {
+    if (!found(key)) {
+        markRead(key, valueText(defaultValue), true);
+        return defaultValue;
+    }
+    return get(key, range);
+}
+
+int Dictionary::getIntOrDefault(const std::string& key, int defaultValue, const Range& range) const {
+    if (!found(key)) {
+        markRead(key, valueText(defaultValue), true);
+        return defaultValue;
+    }
+    return getInt(key, range);
+}
+
+std::string Dictionary::readString(const std::string& key) const {
+    const YAML::Node node = required(key);
+    auto c = convertScalar<std::string>(node);
+    if (!c) {
+        fail(key, fmt::format("expected a name, got {}", describeNode(node)));
+    }
+    return *c;
+}
+
+std::string Dictionary::getChoice(const std::string& key,
+                                  std::span<const std::string> accepted) const {
+    const std::string value = readString(key);
+    if (std::find(accepted.begin(), accepted.end(), value) == accepted.end()) {
+        std::string list;
+        for (const auto& a : accepted) {
+            list += (list.empty() ? "" : ", ") + a;
+        }
+        fail(key, fmt::format("unknown value '{}'\n  accepted values: {}", value, list));
+    }
+    markRead(key, value, false);
+    return value;
+}
+
+std::string Dictionary::getChoiceOrDefault(const std::string& key,
+                                           std::span<const std::string> accepted,
+                                           const std::string& defaultValue) const {
+    if (!found(key)) {
+        markRead(key, defaultValue, true);
+        return defaultValue;
+    }
+    return getChoice(key, accepted);
+}
+
+// ---- sub-dictionaries --------------------------------------------------------------------------
+
+Dictionary Dictionary::subDict(const std::string& key) const {
+    const YAML::Node node = required(key);
+    if (!node.IsMap()) {
+        fail(key, fmt::format("expected a dictionary (indented key: value lines or {{...}}), got {}",
+                              describeNode(node)));
+    }
+    markRead(key, "", false);
+    return Dictionary(shared_, std::make_unique<YAML::Node>(node), childPath(key));
+}
+
+Dictionary Dictionary::subDictOrEmpty(const std::string& key) const {
+    if (!found(key)) {
+        return Dictionary(shared_, std::make_unique<YAML::Node>(YAML::NodeType::Map),
+                          childPath(key));
+    }
+    return subDict(key);
+}
+
+std::vector<Dictionary> Dictionary::dictList(const std::string& key) const {
+    const YAML::Node node = required(key);
+    if (!node.IsSequence()) {
+        fail(key, fmt::format("expected a list of dictionaries (lines starting with '- '), got {}",
+                              describeNode(node)));
+    }
+    markRead(key, "", false);
+    std::vector<Dictionary> out;
+    for (std::size_t k = 0; k < node.size(); ++k) {
+        const YAML::Node item = node[k];
+        const std::string itemPath = fmt::format("{}[{}]", childPath(key), k);
+        if (!item.IsMap()) {
+            throw Error(fmt::format("{}: key '{}': expected a dictionary, got {}",
+                                    markText(fileName(), item.Mark()), itemPath, describeNode(item)));
+        }
+        out.push_back(Dictionary(shared_, std::make_unique<YAML::Node>(item), itemPath));
+    }
+    return out;
+}
+
+std::vector<Dictionary> Dictionary::dictListOrEmpty(const std::string& key) const {
+    if (!found(key)) {
+        return {};
+    }
+    return dictList(key);
+}
+
+// ---- unknown keys and echo ---------------------------------------------------------------------
+
+void Dictionary::checkUnknownKeys() const {
+    const Shared& s = *shared_;
+    // Walk the tree; recurse into maps and lists of maps that were read as such.
+    std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& node,
+                                                                          const std::string& path) {
+        for (const auto& kv : node) {
+            const std::string key = kv.first.Scalar();
+            const std::string childPath = path.empty() ? key : path + "." + key;
+            if (!s.known.contains(childPath)) {
+                std::string message =
+                    fmt::format("{}: unknown key '{}'", markText(s.fileName, kv.first.Mark()),
+                                childPath);
+                auto level = s.knownByLevel.find(path);
+                if (level != s.knownByLevel.end() && !level->second.empty()) {
+                    std::string best;
+                    std::size_t bestDistance = 3; // suggest only close matches
+                    std::string list;
+                    for (const auto& k : level->second) {
+                        list += (list.empty() ? "" : ", ") + k;
+                        const std::size_t d = editDistance(key, k);
+                        if (d < bestDistance) {
+                            bestDistance = d;
+                            best = k;
+                        }
+                    }
+                    if (!best.empty()) {
+                        message += fmt::format(" (did you mean '{}'?)", best);
+                    }
+                    message += fmt::format("\n  accepted keys here: {}", list);
+                } else {
+                    message += "\n  no keys are accepted here";
+                }
+                throw Error(message);
+            }
+            if (kv.second.IsMap()) {
+                walk(kv.second, childPath);
+            } else if (kv.second.IsSequence()) {
+                for (std::size_t k = 0; k < kv.second.size(); ++k) {
+                    if (kv.second[k].IsMap()) {
+                        walk(kv.second[k], fmt::format("{}[{}]", childPath, k));
+                    }
+                }
+            }
+        }
+    };
+    walk(*node_, path_);
+}
+
+std::vector<std::string> Dictionary::echo() const {
+    std::vector<std::string> lines;
+    for (const auto& e : shared_->echo) {
+        lines.push_back(fmt::format("{}: {}{}", e.path, e.value, e.defaulted ? " (default)" : ""));
+    }
+    return lines;
+}
+
+void Dictionary::logSettings() const {
+    Log::info("{}:", fileName());
+    for (const auto& line : echo()) {
+        Log::info("    {}", line);
+    }
+}
+
+// ---- explicit instantiations -------------------------------------------------------------------
+
+#define MPS_DICTIONARY_INSTANTIATE(T)                                                              \
+    template T Dictionary::get<T>(const std::string&) const;                                       \
+    template T Dictionary::getOrDefault<T>(const std::string&, const T&) const;
+
+MPS_DICTIONARY_INSTANTIATE(double)
+MPS_DICTIONARY_INSTANTIATE(int)
+MPS_DICTIONARY_INSTANTIATE(long)
+MPS_DICTIONARY_INSTANTIATE(bool)
+MPS_DICTIONARY_INSTANTIATE(std::string)
+MPS_DICTIONARY_INSTANTIATE(Vector<2>)
+MPS_DICTIONARY_INSTANTIATE(Vector<3>)
+MPS_DICTIONARY_INSTANTIATE(std::vector<double>)
+MPS_DICTIONARY_INSTANTIATE(std::vector<std::string>)
+
+#undef MPS_DICTIONARY_INSTANTIATE
+
+} // namespace mps

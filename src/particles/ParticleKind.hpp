@@ -1,0 +1,51 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace mps {
+
+//- What a particle is. Stored as one byte per particle; the integer values are written to VTU
+//  files (field "kind"), so they never change meaning.
+enum class ParticleKind : std::uint8_t {
+    fluid = 0,      // moves with the flow, solved for
+    wall = 1,       // fixed boundary: in the pressure equation, carries the wall velocity
+    dummy = 2,      // ghost layer behind walls: only completes number density and viscosity
+    movingBody = 3, // wall particle of a prescribed moving body: like wall, with its own velocity
+};
+
+inline constexpr std::array<ParticleKind, 4> allParticleKinds{
+    ParticleKind::fluid, ParticleKind::wall, ParticleKind::dummy, ParticleKind::movingBody};
+
+constexpr std::string_view name(ParticleKind kind) {
+    switch (kind) {
+    case ParticleKind::fluid:
+        return "fluid";
+    case ParticleKind::wall:
+        return "wall";
+    case ParticleKind::dummy:
+        return "dummy";
+    case ParticleKind::movingBody:
+        return "movingBody";
+    }
+    return "unknown";
+}
+
+//- Kind from its stored integer value, or nothing if the value is not a kind.
+constexpr std::optional<ParticleKind> particleKindFromValue(int value) {
+    for (auto k : allParticleKinds) {
+        if (static_cast<int>(k) == value) {
+            return k;
+        }
+    }
+    return std::nullopt;
+}
+
+//- Wall-like particles take part in the pressure equation but are not moved by it.
+constexpr bool isWallLike(ParticleKind kind) {
+    return kind == ParticleKind::wall || kind == ParticleKind::movingBody;
+}
+
+} // namespace mps

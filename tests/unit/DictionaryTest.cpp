@@ -1,0 +1,151 @@
+#include "core/Dictionary.hpp"
+#include "core/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <string>
+
+using mps::Dictionary;
+using mps::Error;
+using mps::Range;
+
+namespace {
+
+// Run f, expect an mps::Error, return its message.
+template <class F>
+std::string errorOf(F&& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an mps::Error";
+    return {};
+}
+
+const std::string sample = R"(kernel: KF4
+particleSpacing: 0.008
+effectiveRadius: { numberDensity: 2.1, laplacian: 3.1 }
+gravity: [0, -9.81]
+blocks:
+  - name: column
+    origin: [0, 0]
+  - name: wall
+    origin: [1, 2]
+flag: true
+count: 3
+)";
+
+} // namespace
+
+TEST(Dictionary, TypedReads) {
+    auto d = Dictionary::fromString(sample, "system/test.yaml");
+    EXPECT_EQ(d.get<std::string>("kernel"), "KF4");
+    EXPECT_DOUBLE_EQ(d.get<double>("particleSpacing"), 0.008);
+    EXPECT_DOUBLE_EQ(d.subDict("effectiveRadius").get<double>("laplacian"), 3.1);
+    const auto g = d.get<mps::Vector<2>>("gravity");
+    EXPECT_DOUBLE_EQ(g.y(), -9.81);
+    EXPECT_TRUE(d.get<bool>("flag"));
+    EXPECT_EQ(d.get<int>("count"), 3);
+    auto blocks = d.dictList("blocks");
+    ASSERT_EQ(blocks.size(), 2u);
+    EXPECT_EQ(blocks[1].get<std::string>("name"), "wall");
+    EXPECT_EQ(blocks[1].keyPath(), "blocks[1]");
+}
+
+TEST(Dictionary, ErrorsNameFileLineColumnAndKeyPath) {
+    auto d = Dictionary::fromString(sample, "system/test.yaml");
+    // 'laplacian' value starts at line 3, column 47 (1-based).
+    const auto msg = errorOf([&] { d.subDict("effectiveRadius").get<std::string>("nope"); });
+    EXPECT_NE(msg.find("system/test.yaml:3:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("effectiveRadius.nope"), std::string::npos) << msg;
+
+    const auto typeMsg = errorOf([&] { d.get<double>("kernel"); });
+    EXPECT_NE(typeMsg.find("system/test.yaml:1:9"), std::string::npos) << typeMsg;
+    EXPECT_NE(typeMsg.find("expected a number"), std::string::npos) << typeMsg;
+    EXPECT_NE(typeMsg.find("'KF4'"), std::string::npos) << typeMsg;
+
+    const auto intMsg = errorOf([&] { d.get<int>("particleSpacing"); });
+    EXPECT_NE(intMsg.find("expected an integer"), std::string::npos) << intMsg;
+
+    const auto vecMsg = errorOf([&] { d.get<mps::Vector<3>>("gravity"); });
+    EXPECT_NE(vecMsg.find("expected a list of 3 numbers"), std::string::npos) << vecMsg;
+}
+
+TEST(Dictionary, RangeChecks) {
+    auto d = Dictionary::fromString("h: -0.01\nbeta: 0.97\n", "f.yaml");
+    const auto msg = errorOf([&] { d.get("h", Range::positive()); });
+    EXPECT_NE(msg.find("f.yaml:1:4"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("must be > 0"), std::string::npos) << msg;
+    EXPECT_DOUBLE_EQ(d.get("beta", Range::closed(0, 1)), 0.97);
+    EXPECT_NE(errorOf([&] { d.get("beta", Range::closed(0, 0.5)); }).find("in [0, 0.5]"),
+              std::string::npos);
+}
+
+TEST(Dictionary, NonFiniteNumbersAreRejected) {
+    auto d = Dictionary::fromString("a: .nan\nb: .inf\n", "f.yaml");
+    EXPECT_NE(errorOf([&] { d.get<double>("a"); }).find("expected a number"), std::string::npos);
+    EXPECT_NE(errorOf([&] { d.get<double>("b"); }).find("expected a number"), std::string::npos);
+}
+
+TEST(Dictionary, DefaultsAreUsedOnlyWhenAbsentAndAreEchoed) {
+    auto d = Dictionary::fromString("present: 2\nbad: x\n", "f.yaml");
+    EXPECT_DOUBLE_EQ(d.getOrDefault("present", 1.0, Range::positive()), 2.0);
+    EXPECT_DOUBLE_EQ(d.getOrDefault("absent", 1.5, Range::positive()), 1.5);
+    // A malformed value is an error, never a fall-back to the default.
+    EXPECT_THROW(d.getOrDefault<double>("bad", 1.0), Error);
+    const auto lines = d.echo();
+    ASSERT_GE(lines.size(), 2u);
+    EXPECT_EQ(lines[0], "present: 2");
+    EXPECT_EQ(lines[1], "absent: 1.5 (default)");
+}
+
+TEST(Dictionary, UnknownKeysAreErrorsWithSuggestion) {
+    auto d = Dictionary::fromString("kernal: KF4\nparticleSpacing: 0.01\n", "system/s.yaml");
+    d.getOrDefault<std::string>("kernel", "KF5");
+    d.get<double>("particleSpacing");
+    const auto msg = errorOf([&] { d.checkUnknownKeys(); });
+    EXPECT_NE(msg.find("system/s.yaml:1:1: unknown key 'kernal'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("did you mean 'kernel'?"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("accepted keys here: kernel, particleSpacing"), std::string::npos) << msg;
+}
+
+TEST(Dictionary, UnknownKeysInNestedDictionariesAndLists) {
+    auto d = Dictionary::fromString("a:\n  x: 1\n  y: 2\nl:\n  - x: 1\n  - x: 2\n    z: 3\n", "f.yaml");
+    d.subDict("a").get<double>("x");
+    EXPECT_NE(errorOf([&] { d.checkUnknownKeys(); }).find("unknown key 'a.y'"), std::string::npos);
+    d.subDict("a").get<double>("y");
+    for (const auto& item : d.dictList("l")) {
+        item.get<double>("x");
+    }
+    const auto msg = errorOf([&] { d.checkUnknownKeys(); });
+    EXPECT_NE(msg.find("f.yaml:7:5: unknown key 'l[1].z'"), std::string::npos) << msg;
+}
+
+TEST(Dictionary, ChoicesListAcceptedValues) {
+    auto d = Dictionary::fromString("gradient: fancy\n", "f.yaml");
+    const std::array<std::string, 2> accepted{"standard", "CMPS"};
+    const auto msg = errorOf([&] { d.getChoice("gradient", accepted); });
+    EXPECT_NE(msg.find("unknown value 'fancy'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("accepted values: standard, CMPS"), std::string::npos) << msg;
+    EXPECT_EQ(d.getChoiceOrDefault("other", accepted, "CMPS"), "CMPS");
+}
+
+TEST(Dictionary, SyntaxErrorsAndDuplicatesAreLocated) {
+    const auto msg = errorOf([] { Dictionary::fromString("a: [1, 2\nb: 3\n", "bad.yaml"); });
+    EXPECT_NE(msg.find("bad.yaml:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("YAML syntax error"), std::string::npos) << msg;
+    const auto dup = errorOf([] { Dictionary::fromString("a: 1\nb: 2\na: 3\n", "dup.yaml"); });
+    EXPECT_NE(dup.find("dup.yaml:3:1: duplicate key 'a'"), std::string::npos) << dup;
+    const auto top = errorOf([] { Dictionary::fromString("- 1\n- 2\n", "list.yaml"); });
+    EXPECT_NE(top.find("expected a dictionary"), std::string::npos) << top;
+}
+
+TEST(Dictionary, MissingFileAndMissingKey) {
+    const auto msg = errorOf([] { Dictionary::fromFile("/nonexistent/x.yaml", "system/x.yaml"); });
+    EXPECT_NE(msg.find("system/x.yaml: file not found"), std::string::npos) << msg;
+    auto d = Dictionary::fromString("a: 1\n", "f.yaml");
+    const auto missing = errorOf([&] { d.get<double>("b"); });
+    EXPECT_NE(missing.find("missing required key 'b'"), std::string::npos) << missing;
+}
