@@ -3,7 +3,7 @@ file(GLOB_RECURSE MPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(mps SHARED ${MPS_SOURCES})
 target_include_directories(mps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mps
-    PUBLIC Eigen3::Eigen fmt::fmt
+    PUBLIC Eigen3::Eigen fmt::fmt CLI11::CLI11
     PRIVATE yaml-cpp ${VTK_LIBRARIES})
 if(OpenMP_CXX_FOUND)
     target_link_libraries(mps PUBLIC OpenMP::OpenMP_CXX)

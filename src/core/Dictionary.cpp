@@ -286,8 +286,16 @@ std::vector<std::string> Dictionary::keys() const {
 YAML::Node Dictionary::required(const std::string& key) const {
     YAML::Node value = child(key);
     if (!value.IsDefined()) {
-        const std::string where = path_.empty() ? "" : fmt::format(" in '{}'", path_);
-        throw Error(fmt::format("{}: missing required key '{}'{}", location(), childPath(key), where));
+        std::string message = fmt::format("{}: missing required key '{}'", location(), childPath(key));
+        // A missing key is most often a misspelt one: point at the closest key present.
+        for (const auto& kv : *node_) {
+            const std::string present = kv.first.Scalar();
+            if (editDistance(present, key) <= 2) {
+                message += fmt::format("\n  found '{}' at {}: misspelt?", present,
+                                       markText(fileName(), kv.first.Mark()));
+            }
+        }
+        throw Error(message);
     }
     return value;
 }

@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <memory>
@@ -69,10 +70,18 @@ public:
                            Base::familyName, listing());
     }
 
-    //- "KF1 (gaussian), KF2 (violeauQuintic), ..." in registration order.
+    //- "KF1 (gaussian), KF2 (quarticSpline), ..." sorted by name (registration order depends
+    //  on link order, so it is not shown).
     std::string listing() const {
-        std::string out;
+        std::vector<const Entry*> sorted;
         for (const auto& e : entries_) {
+            sorted.push_back(&e);
+        }
+        std::sort(sorted.begin(), sorted.end(),
+                  [](const Entry* a, const Entry* b) { return a->name < b->name; });
+        std::string out;
+        for (const Entry* entry : sorted) {
+            const Entry& e = *entry;
             if (!out.empty()) {
                 out += ", ";
             }

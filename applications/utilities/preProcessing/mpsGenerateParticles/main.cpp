@@ -1,0 +1,51 @@
+// mpsGenerateParticles: builds the initial particles of a case (fluid blocks, tank walls and
+// dummy layers) from system/generateParticlesDict.yaml and writes 0/particles.vtu and
+// particles.pvd.
+
+#include "case/MpsSchemes.hpp"
+#include "case/TransportProperties.hpp"
+#include "core/Application.hpp"
+#include "core/Dictionary.hpp"
+#include "core/Log.hpp"
+#include "generation/ParticleGenerator.hpp"
+#include "io/TimeWriter.hpp"
+
+int main(int argc, char** argv) {
+    mps::Application app("mpsGenerateParticles",
+                         "Generate the initial particles of an MPS case from "
+                         "system/generateParticlesDict.yaml");
+    return app.run(argc, argv, [](const mps::CaseOptions& options) {
+        constexpr int dim = 2;
+        const auto& caseDir = options.caseDir;
+
+        // Read and check every dictionary before anything is written.
+        const auto schemesDict =
+            mps::Dictionary::fromFile(caseDir / "system/mpsSchemes.yaml", "system/mpsSchemes.yaml");
+        const auto schemes = mps::MpsSchemes::read(schemesDict);
+        const auto transportDict = mps::Dictionary::fromFile(
+            caseDir / "constant/transportProperties.yaml", "constant/transportProperties.yaml");
+        const auto transport = mps::TransportProperties<dim>::read(transportDict);
+        const auto generateDict = mps::Dictionary::fromFile(
+            caseDir / "system/generateParticlesDict.yaml", "system/generateParticlesDict.yaml");
+        const mps::ParticleGenerator<dim> generator(generateDict, schemes, transport);
+        generateDict.checkUnknownKeys();
+
+        schemesDict.logSettings();
+        transportDict.logSettings();
+        generateDict.logSettings();
+
+        const auto particles = generator.generate();
+        mps::Log::info("{} particles: {} fluid, {} wall, {} dummy", particles.size(),
+                       particles.count(mps::ParticleKind::fluid),
+                       particles.count(mps::ParticleKind::wall),
+                       particles.count(mps::ParticleKind::dummy));
+
+        if (options.dryRun) {
+            mps::Log::info("dry run: nothing written");
+            return;
+        }
+        mps::TimeWriter<dim> writer(caseDir, true);
+        const auto file = writer.write(particles, 0.0);
+        mps::Log::info("wrote {} and {}", file.string(), writer.collection().file().string());
+    });
+}

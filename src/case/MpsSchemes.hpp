@@ -1,0 +1,40 @@
+#pragma once
+
+#include "kernels/Kernel.hpp"
+
+#include <filesystem>
+#include <memory>
+
+namespace mps {
+
+class Dictionary;
+
+//- Effective radii of the three operators, as multiples of the particle spacing (DESIGN.md 5).
+struct EffectiveRadii {
+    double numberDensity = 2.1;
+    double gradient = 2.1;
+    double laplacian = 3.1;
+
+    double largest() const;
+};
+
+//- system/mpsSchemes.yaml: kernel, particle spacing, effective radii and discretisation choices.
+//  Read whole by every application that needs any of it (generator, solver, post-processor), so
+//  the unknown-key check always sees every key.
+struct MpsSchemes {
+    double particleSpacing = 0.0;  // l0 [m]
+    std::unique_ptr<Kernel> kernel;
+    EffectiveRadii radiiInSpacings;
+    std::string gradientScheme;    // name in the gradient-scheme registry
+
+    //- Effective radii in metres.
+    double reNumberDensity() const { return radiiInSpacings.numberDensity * particleSpacing; }
+    double reGradient() const { return radiiInSpacings.gradient * particleSpacing; }
+    double reLaplacian() const { return radiiInSpacings.laplacian * particleSpacing; }
+    double reLargest() const { return radiiInSpacings.largest() * particleSpacing; }
+
+    static MpsSchemes read(const Dictionary& dict);
+    static MpsSchemes read(const std::filesystem::path& caseDir);
+};
+
+} // namespace mps

@@ -1,0 +1,69 @@
+#include "core/Application.hpp"
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <ctime>
+#include <vector>
+
+namespace mps {
+
+namespace {
+// CLI11 wants "--name" for long options; OpenFOAM users type "-name". Rewrite "-name" (more than
+// one letter after a single dash, not a negative number) to "--name".
+std::vector<std::string> normaliseArguments(int argc, char** argv) {
+    std::vector<std::string> args;
+    for (int k = 1; k < argc; ++k) {
+        std::string a = argv[k];
+        const bool singleDashLong = a.size() > 2 && a[0] == '-' && a[1] != '-' &&
+                                    !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.');
+        args.push_back(singleDashLong ? "-" + a : a);
+    }
+    return args;
+}
+} // namespace
+
+Application::Application(std::string name, std::string description)
+    : name_(std::move(name)), cli_(std::make_unique<CLI::App>(std::move(description), name_)) {
+    cli_->add_option("--case", options_.caseDir, "Case directory (default: current directory)")
+        ->check(CLI::ExistingDirectory);
+    cli_->add_flag("--dry-run", options_.dryRun,
+                   "Read and check every dictionary, print the resolved settings, write nothing");
+    cli_->set_help_flag("-h,--help", "Print this help and exit");
+}
+
+Application::~Application() = default;
+
+CLI::App& Application::cli() { return *cli_; }
+
+int Application::run(int argc, char** argv, const std::function<void(const CaseOptions&)>& body) {
+    Log::setApplication(name_);
+    auto args = normaliseArguments(argc, argv);
+    std::reverse(args.begin(), args.end()); // CLI11 parses a reversed vector
+    try {
+        cli_->parse(args);
+    } catch (const CLI::ParseError& e) {
+        return cli_->exit(e);
+    }
+    try {
+        const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+        char stamp[32];
+        std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+        Log::info("mpsFoam suite; case {}; {}{}", std::filesystem::absolute(options_.caseDir).string(),
+                  stamp, options_.dryRun ? "; dry run: nothing will be written" : "");
+        body(options_);
+        return 0;
+    } catch (const Error& e) {
+        Log::error(e.what());
+        Log::error("stopped; nothing more was written");
+        return 1;
+    } catch (const std::exception& e) {
+        Log::error(fmt::format("internal error: {}", e.what()));
+        return 1;
+    }
+}
+
+} // namespace mps

@@ -1,0 +1,210 @@
+#include "generation/ParticleGenerator.hpp"
+
+#include "core/Dictionary.hpp"
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+
+#include <fmt/core.h>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <map>
+
+namespace mps {
+
+namespace {
+
+// Geometry must match the lattice to this fraction of a spacing.
+constexpr double latticeTolerance = 1e-6;
+
+std::string vectorText(const auto& v) {
+    std::string s = "[";
+    for (int d = 0; d < v.size(); ++d) {
+        s += fmt::format("{}{}", d ? ", " : "", v[d]);
+    }
+    return s + "]";
+}
+
+} // namespace
+
+template <int Dim>
+int ParticleGenerator<Dim>::requiredDummyLayers(double largestRadiusInSpacings) {
+    return static_cast<int>(std::ceil(largestRadiusInSpacings - latticeTolerance)) - 1;
+}
+
+template <int Dim>
+ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchemes& schemes,
+                                          const TransportProperties<Dim>& transport)
+    : spacing_(schemes.particleSpacing), transport_(transport) {
+    // ---- tank ----
+    const Dictionary tank = dict.subDict("tank");
+    tank_.min = tank.get<Vector<Dim>>("min");
+    tank_.max = tank.get<Vector<Dim>>("max");
+    tank_.openTop = tank.getOrDefault("openTop", true);
+    tank_.wallLayers = tank.getIntOrDefault("wallLayers", 2, Range::closed(1, 10));
+    for (int d = 0; d < Dim; ++d) {
+        const double cells = (tank_.max[d] - tank_.min[d]) / spacing_;
+        const double rounded = std::round(cells);
+        if (rounded < 1) {
+            tank.fail("max", fmt::format("tank is less than one particle spacing ({}) along axis "
+                                         "{}",
+                                         spacing_, d));
+        }
+        if (std::abs(cells - rounded) > latticeTolerance * std::max(1.0, rounded)) {
+            tank.fail("max", fmt::format("tank size {} along axis {} is {} particle spacings; it "
+                                         "must be a whole number so the walls sit on the lattice "
+                                         "(change the tank or particleSpacing in "
+                                         "system/mpsSchemes.yaml)",
+                                         tank_.max[d] - tank_.min[d], d, cells));
+        }
+        tank_.interior.lower[d] = 0;
+        tank_.interior.upper[d] = static_cast<long>(rounded);
+    }
+
+    const int required = requiredDummyLayers(schemes.radiiInSpacings.largest());
+    const std::string dummy = tank.getOrDefault<std::string>("dummyLayers", "auto");
+    if (dummy == "auto") {
+        tank_.dummyLayers = required;
+    } else {
+        int n = -1;
+        const auto [end, ec] = std::from_chars(dummy.data(), dummy.data() + dummy.size(), n);
+        if (ec != std::errc() || end != dummy.data() + dummy.size() || n < 0 || n > 10) {
+            tank.fail("dummyLayers",
+                      fmt::format("expected 'auto' or a whole number in [0, 10], got '{}'", dummy));
+        }
+        tank_.dummyLayers = n;
+        if (n < required) {
+            Log::warning("{}: dummyLayers {} is fewer than the {} that the largest effective "
+                         "radius ({} spacings) needs: outer wall particles will have incomplete "
+                         "neighbourhoods",
+                         tank.location("dummyLayers"), n, required,
+                         schemes.radiiInSpacings.largest());
+        }
+    }
+
+    // ---- fluid blocks ----
+    const auto blockDicts = dict.dictList("fluid");
+    if (blockDicts.empty()) {
+        dict.fail("fluid", "no fluid block given");
+    }
+    for (const auto& b : blockDicts) {
+        FluidBlock block;
+        block.location = b.location();
+        block.name = b.getOrDefault<std::string>("name", b.keyPath());
+        block.region = b.selectOrDefault<typename FluidRegion<Dim>::Registry>("type", "box").factory(b);
+        block.velocity = b.getOrDefault<Vector<Dim>>("velocity", Vector<Dim>::Zero());
+        const std::array<std::string, 2> pressures{"zero", "hydrostatic"};
+        block.pressure = b.getChoiceOrDefault("pressure", pressures, "hydrostatic") == "zero"
+                             ? InitialPressure::zero
+                             : InitialPressure::hydrostatic;
+
+        const double tol = latticeTolerance * spacing_;
+        const Vector<Dim> lo = block.region->lowerBound();
+        const Vector<Dim> hi = block.region->upperBound();
+        const bool below = (lo.array() < tank_.min.array() - tol).any();
+        if (below || (hi.array() > tank_.max.array() + tol).any()) {
+            b.fail(below ? "min" : "max", fmt::format("fluid block '{}' spans {} to {}, outside the tank {} to {}",
+                                   block.name, vectorText(lo), vectorText(hi),
+                                   vectorText(tank_.min), vectorText(tank_.max)));
+        }
+        if (block.pressure == InitialPressure::hydrostatic) {
+            Vector<Dim> down = Vector<Dim>::Zero();
+            down[Dim - 1] = -1.0;
+            const double gNorm = transport_.g.norm();
+            if (gNorm > 0 && (transport_.g / gNorm - down).norm() > 1e-12) {
+                b.fail("pressure", "hydrostatic initial pressure needs gravity along the last "
+                                   "axis, pointing down (g in constant/transportProperties.yaml)");
+            }
+        }
+        blocks_.push_back(std::move(block));
+    }
+}
+
+template <int Dim>
+Vector<Dim> ParticleGenerator<Dim>::cellCentre(const typename LatticeBox<Dim>::Cell& c) const {
+    return tank_.min + spacing_ * (c.template cast<double>().array() + 0.5).matrix();
+}
+
+template <int Dim>
+ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
+    ParticleSet<Dim> set;
+
+    // ---- fluid: each interior cell belongs to at most one block ----
+    std::map<long, std::size_t> owner; // linear cell index -> block
+    const auto& in = tank_.interior;
+    auto linear = [&](const typename LatticeBox<Dim>::Cell& c) {
+        long k = 0;
+        for (int d = Dim - 1; d >= 0; --d) {
+            k = k * (in.upper[d] - in.lower[d]) + (c[d] - in.lower[d]);
+        }
+        return k;
+    };
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+        const auto& block = blocks_[b];
+        std::vector<typename LatticeBox<Dim>::Cell> cells;
+        in.forEach([&](const auto& c) {
+            if (block.region->contains(cellCentre(c))) {
+                cells.push_back(c);
+            }
+        });
+        if (cells.empty()) {
+            throw Error(fmt::format("{}: fluid block '{}' holds no particle: it is smaller than "
+                                    "one particle spacing ({})",
+                                    block.location, block.name, spacing_));
+        }
+        double top = -std::numeric_limits<double>::infinity();
+        for (const auto& c : cells) {
+            auto [it, inserted] = owner.emplace(linear(c), b);
+            if (!inserted) {
+                const auto& other = blocks_[it->second];
+                throw Error(fmt::format("{}: fluid block '{}' overlaps fluid block '{}' ({}) at {}",
+                                        block.location, block.name, other.name, other.location,
+                                        vectorText(cellCentre(c))));
+            }
+            top = std::max(top, cellCentre(c)[Dim - 1] + 0.5 * spacing_);
+        }
+        const double rhoG = transport_.rho * transport_.g.norm();
+        for (const auto& c : cells) {
+            const Vector<Dim> x = cellCentre(c);
+            // Hydrostatic start: p = rho |g| (surface - z), surface at the block's top face.
+            const double p = block.pressure == InitialPressure::hydrostatic
+                                 ? rhoG * (top - x[Dim - 1])
+                                 : 0.0;
+            set.add(ParticleKind::fluid, x, block.velocity, p);
+        }
+        Log::info("fluid block '{}': {} particles", block.name, cells.size());
+    }
+
+    // ---- walls and dummies: layers around the interior, Chebyshev distance ----
+    const int layers = tank_.wallLayers + tank_.dummyLayers;
+    LatticeBox<Dim> outer = in;
+    for (int d = 0; d < Dim; ++d) {
+        outer.lower[d] -= layers;
+        outer.upper[d] += (d == Dim - 1 && tank_.openTop) ? 0 : layers;
+    }
+    std::size_t walls = 0;
+    std::size_t dummies = 0;
+    outer.forEach([&](const auto& c) {
+        long layer = 0;
+        for (int d = 0; d < Dim; ++d) {
+            const long below = in.lower[d] - c[d];
+            const long above = c[d] - (in.upper[d] - 1);
+            layer = std::max({layer, below, above});
+        }
+        if (layer <= 0) {
+            return; // interior cell
+        }
+        const bool wall = layer <= tank_.wallLayers;
+        set.add(wall ? ParticleKind::wall : ParticleKind::dummy, cellCentre(c));
+        ++(wall ? walls : dummies);
+    });
+    Log::info("tank: {} wall particles in {} layers, {} dummy particles in {} layers", walls,
+              tank_.wallLayers, dummies, tank_.dummyLayers);
+    return set;
+}
+
+template class ParticleGenerator<2>;
+template class ParticleGenerator<3>;
+
+} // namespace mps

@@ -1,0 +1,66 @@
+#pragma once
+
+#include "case/MpsSchemes.hpp"
+#include "case/TransportProperties.hpp"
+#include "generation/FluidRegion.hpp"
+#include "generation/LatticeBox.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+//- Builds the initial particles of a case from system/generateParticlesDict.yaml: a tank with
+//  wall and dummy layers and fluid regions on one global lattice of spacing l0.
+//
+//  Everything is read and checked in the constructor (nothing is written by this class), so an
+//  application can stop on bad input before it writes anything.
+template <int Dim>
+class ParticleGenerator {
+public:
+    enum class InitialPressure { zero, hydrostatic };
+
+    struct Tank {
+        Vector<Dim> min;     // inner corner: the walls' fluid-side faces
+        Vector<Dim> max;     // inner opposite corner; the side walls end at max's last coordinate
+        bool openTop = true; // no wall across the top (last axis)
+        int wallLayers = 2;
+        int dummyLayers = 0;
+        LatticeBox<Dim> interior; // interior cells, relative to min
+    };
+
+    struct FluidBlock {
+        std::string name;
+        std::string location; // file:line:col of the block, for messages
+        std::unique_ptr<FluidRegion<Dim>> region;
+        Vector<Dim> velocity;
+        InitialPressure pressure = InitialPressure::hydrostatic;
+    };
+
+    ParticleGenerator(const Dictionary& dict, const MpsSchemes& schemes,
+                      const TransportProperties<Dim>& transport);
+
+    //- The particles, fluid first, then walls and dummies. Throws Error on overlapping blocks
+    //  or a block with no particle.
+    ParticleSet<Dim> generate() const;
+
+    const Tank& tank() const { return tank_; }
+    const std::vector<FluidBlock>& blocks() const { return blocks_; }
+
+    //- Dummy layers that make every wall particle's neighbourhood complete within the largest
+    //  effective radius: particles m layers further out are m*l0 away, and they count when
+    //  m*l0 < re, so m <= ceil(re/l0) - 1.
+    static int requiredDummyLayers(double largestRadiusInSpacings);
+
+private:
+    Vector<Dim> cellCentre(const typename LatticeBox<Dim>::Cell& c) const;
+
+    double spacing_;
+    Tank tank_;
+    std::vector<FluidBlock> blocks_;
+    TransportProperties<Dim> transport_;
+};
+
+} // namespace mps

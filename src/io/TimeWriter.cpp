@@ -1,0 +1,38 @@
+#include "io/TimeWriter.hpp"
+
+#include "core/Error.hpp"
+#include "io/TimeName.hpp"
+#include "io/VtuWriter.hpp"
+
+#include <fmt/core.h>
+
+namespace mps {
+
+template <int Dim>
+TimeWriter<Dim>::TimeWriter(std::filesystem::path caseDir, bool fresh)
+    : caseDir_(std::move(caseDir)), pvd_(caseDir_ / "particles.pvd") {
+    if (!fresh) {
+        pvd_.loadIfExists();
+    }
+}
+
+template <int Dim>
+std::filesystem::path TimeWriter<Dim>::write(const ParticleSet<Dim>& set, double time) {
+    const std::filesystem::path relative = std::filesystem::path(timeName(time)) / "particles.vtu";
+    const std::filesystem::path file = caseDir_ / relative;
+    std::error_code ec;
+    std::filesystem::create_directories(file.parent_path(), ec);
+    if (ec) {
+        throw Error(fmt::format("cannot create time directory {}: {}", file.parent_path().string(),
+                                ec.message()));
+    }
+    writeVtu(file, set, time);
+    pvd_.add(time, relative);
+    pvd_.write();
+    return file;
+}
+
+template class TimeWriter<2>;
+template class TimeWriter<3>;
+
+} // namespace mps
