@@ -6,7 +6,9 @@
 
 namespace mps {
 
-double EffectiveRadii::largest() const { return std::max({numberDensity, gradient, laplacian}); }
+double EffectiveRadii::largest() const {
+    return std::max({numberDensity, gradient, laplacian});
+}
 
 MpsSchemes MpsSchemes::read(const Dictionary& dict) {
     MpsSchemes s;

@@ -22,10 +22,10 @@ struct EffectiveRadii {
 //  Read whole by every application that needs any of it (generator, solver, post-processor), so
 //  the unknown-key check always sees every key.
 struct MpsSchemes {
-    double particleSpacing = 0.0;  // l0 [m]
+    double particleSpacing = 0.0; // l0 [m]
     std::unique_ptr<Kernel> kernel;
     EffectiveRadii radiiInSpacings;
-    std::string gradientScheme;    // name in the gradient-scheme registry
+    std::string gradientScheme; // name in the gradient-scheme registry
 
     //- Effective radii in metres.
     double reNumberDensity() const { return radiiInSpacings.numberDensity * particleSpacing; }

@@ -12,9 +12,9 @@ class Dictionary;
 //  these reads the whole file through this class, so its unknown-key check is complete.
 template <int Dim>
 struct TransportProperties {
-    double rho = 1000.0;  // density [kg/m^3]
-    double nu = 1.0e-6;   // kinematic viscosity [m^2/s]
-    Vector<Dim> g;        // gravity [m/s^2]
+    double rho = 1000.0; // density [kg/m^3]
+    double nu = 1.0e-6;  // kinematic viscosity [m^2/s]
+    Vector<Dim> g;       // gravity [m/s^2]
 
     static TransportProperties read(const Dictionary& dict);
     static TransportProperties read(const std::filesystem::path& caseDir);

@@ -4,7 +4,6 @@
 #include "core/Log.hpp"
 
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <ctime>
 #include <vector>
@@ -18,8 +17,9 @@ std::vector<std::string> normaliseArguments(int argc, char** argv) {
     std::vector<std::string> args;
     for (int k = 1; k < argc; ++k) {
         std::string a = argv[k];
-        const bool singleDashLong = a.size() > 2 && a[0] == '-' && a[1] != '-' &&
-                                    !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.');
+        const bool singleDashLong =
+            a.size() > 2 && a[0] == '-' && a[1] != '-' &&
+            !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.');
         args.push_back(singleDashLong ? "-" + a : a);
     }
     return args;
@@ -37,7 +37,9 @@ Application::Application(std::string name, std::string description)
 
 Application::~Application() = default;
 
-CLI::App& Application::cli() { return *cli_; }
+CLI::App& Application::cli() {
+    return *cli_;
+}
 
 int Application::run(int argc, char** argv, const std::function<void(const CaseOptions&)>& body) {
     Log::setApplication(name_);
@@ -52,8 +54,9 @@ int Application::run(int argc, char** argv, const std::function<void(const CaseO
         const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
         char stamp[32];
         std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
-        Log::info("mpsFoam suite; case {}; {}{}", std::filesystem::absolute(options_.caseDir).string(),
-                  stamp, options_.dryRun ? "; dry run: nothing will be written" : "");
+        Log::info("mpsFoam suite; case {}; {}{}",
+                  std::filesystem::absolute(options_.caseDir).string(), stamp,
+                  options_.dryRun ? "; dry run: nothing will be written" : "");
         body(options_);
         return 0;
     } catch (const Error& e) {

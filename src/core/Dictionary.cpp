@@ -3,16 +3,15 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 
-#include <fmt/core.h>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
+#include <fmt/core.h>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <set>
 #include <sstream>
+#include <yaml-cpp/yaml.h>
 
 namespace mps {
 
@@ -30,7 +29,8 @@ bool Range::contains(double v) const {
 
 std::string Range::describe() const {
     if (lower && upper) {
-        return fmt::format("in {}{}, {}{}", lowerOpen ? "(" : "[", *lower, *upper, upperOpen ? ")" : "]");
+        return fmt::format("in {}{}, {}{}", lowerOpen ? "(" : "[", *lower, *upper,
+                           upperOpen ? ")" : "]");
     }
     if (lower) {
         return fmt::format("{} {}", lowerOpen ? ">" : ">=", *lower);
@@ -107,7 +107,8 @@ void checkDuplicateKeys(const YAML::Node& node, const std::string& file) {
         for (const auto& kv : node) {
             const std::string key = kv.first.Scalar();
             if (!seen.insert(key).second) {
-                throw Error(fmt::format("{}: duplicate key '{}'", markText(file, kv.first.Mark()), key));
+                throw Error(
+                    fmt::format("{}: duplicate key '{}'", markText(file, kv.first.Mark()), key));
             }
             checkDuplicateKeys(kv.second, file);
         }
@@ -210,8 +211,12 @@ Dictionary Dictionary::fromFile(const std::filesystem::path& file) {
 
 // ---- lookup ------------------------------------------------------------------------------------
 
-const std::string& Dictionary::fileName() const { return shared_->fileName; }
-const std::string& Dictionary::keyPath() const { return path_; }
+const std::string& Dictionary::fileName() const {
+    return shared_->fileName;
+}
+const std::string& Dictionary::keyPath() const {
+    return path_;
+}
 
 std::string Dictionary::childPath(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;
@@ -228,7 +233,9 @@ YAML::Node Dictionary::child(const std::string& key) const {
     return YAML::Node(YAML::NodeType::Undefined);
 }
 
-std::string Dictionary::location() const { return markText(fileName(), node_->Mark()); }
+std::string Dictionary::location() const {
+    return markText(fileName(), node_->Mark());
+}
 
 std::string Dictionary::location(const std::string& key) const {
     const YAML::Node value = child(key);
@@ -271,7 +278,9 @@ bool Dictionary::found(const std::string& key) const {
     return child(key).IsDefined();
 }
 
-bool Dictionary::isDict(const std::string& key) const { return found(key) && child(key).IsMap(); }
+bool Dictionary::isDict(const std::string& key) const {
+    return found(key) && child(key).IsMap();
+}
 
 std::vector<std::string> Dictionary::keys() const {
     std::vector<std::string> out;
@@ -286,7 +295,8 @@ std::vector<std::string> Dictionary::keys() const {
 YAML::Node Dictionary::required(const std::string& key) const {
     YAML::Node value = child(key);
     if (!value.IsDefined()) {
-        std::string message = fmt::format("{}: missing required key '{}'", location(), childPath(key));
+        std::string message =
+            fmt::format("{}: missing required key '{}'", location(), childPath(key));
         // A missing key is most often a misspelt one: point at the closest key present.
         for (const auto& kv : *node_) {
             const std::string present = kv.first.Scalar();
@@ -428,7 +438,8 @@ double Dictionary::getOrDefault(const std::string& key, double defaultValue,
     return get(key, range);
 }
 
-int Dictionary::getIntOrDefault(const std::string& key, int defaultValue, const Range& range) const {
+int Dictionary::getIntOrDefault(const std::string& key, int defaultValue,
+                                const Range& range) const {
     if (!found(key)) {
         markRead(key, valueText(defaultValue), true);
         return defaultValue;
@@ -474,8 +485,9 @@ std::string Dictionary::getChoiceOrDefault(const std::string& key,
 Dictionary Dictionary::subDict(const std::string& key) const {
     const YAML::Node node = required(key);
     if (!node.IsMap()) {
-        fail(key, fmt::format("expected a dictionary (indented key: value lines or {{...}}), got {}",
-                              describeNode(node)));
+        fail(key,
+             fmt::format("expected a dictionary (indented key: value lines or {{...}}), got {}",
+                         describeNode(node)));
     }
     markRead(key, "", false);
     return Dictionary(shared_, std::make_unique<YAML::Node>(node), childPath(key));
@@ -502,7 +514,8 @@ std::vector<Dictionary> Dictionary::dictList(const std::string& key) const {
         const std::string itemPath = fmt::format("{}[{}]", childPath(key), k);
         if (!item.IsMap()) {
             throw Error(fmt::format("{}: key '{}': expected a dictionary, got {}",
-                                    markText(fileName(), item.Mark()), itemPath, describeNode(item)));
+                                    markText(fileName(), item.Mark()), itemPath,
+                                    describeNode(item)));
         }
         out.push_back(Dictionary(shared_, std::make_unique<YAML::Node>(item), itemPath));
     }
@@ -527,9 +540,8 @@ void Dictionary::checkUnknownKeys() const {
             const std::string key = kv.first.Scalar();
             const std::string childPath = path.empty() ? key : path + "." + key;
             if (!s.known.contains(childPath)) {
-                std::string message =
-                    fmt::format("{}: unknown key '{}'", markText(s.fileName, kv.first.Mark()),
-                                childPath);
+                std::string message = fmt::format("{}: unknown key '{}'",
+                                                  markText(s.fileName, kv.first.Mark()), childPath);
                 auto level = s.knownByLevel.find(path);
                 if (level != s.knownByLevel.end() && !level->second.empty()) {
                     std::string best;

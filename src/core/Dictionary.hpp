@@ -55,7 +55,8 @@ public:
     ~Dictionary();
 
     const std::string& fileName() const;
-    //- Key path of this dictionary inside its file ("" at top level, "effectiveRadius", "blocks[1]").
+    //- Key path of this dictionary inside its file ("" at top level, "effectiveRadius",
+    //"blocks[1]").
     const std::string& keyPath() const;
     //- "file:line:col" of this dictionary, or of one of its keys.
     std::string location() const;
@@ -105,7 +106,8 @@ public:
     std::vector<Dictionary> dictList(const std::string& key) const;
     std::vector<Dictionary> dictListOrEmpty(const std::string& key) const;
 
-    //- Throw an Error located at a key (or at this dictionary when key is empty), with the key path.
+    //- Throw an Error located at a key (or at this dictionary when key is empty), with the key
+    //path.
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
     //- Throw on the first key, anywhere in this dictionary's subtree, that was never read, listing
@@ -154,8 +156,8 @@ const typename RegistryType::Entry& Dictionary::select(const std::string& key) c
 }
 
 template <class RegistryType>
-const typename RegistryType::Entry& Dictionary::selectOrDefault(
-    const std::string& key, const std::string& defaultName) const {
+const typename RegistryType::Entry&
+Dictionary::selectOrDefault(const std::string& key, const std::string& defaultName) const {
     if (!found(key)) {
         markRead(key, defaultName, true);
         return lookup<RegistryType>(key, defaultName);

@@ -37,16 +37,26 @@ void printPrefixed(std::FILE* stream, std::string_view tag, std::string_view mes
 }
 } // namespace
 
-void Log::setApplication(std::string_view name) { state().application = std::string(name); }
-const std::string& Log::application() { return state().application; }
-void Log::setQuiet(bool quiet) { state().quiet = quiet; }
+void Log::setApplication(std::string_view name) {
+    state().application = std::string(name);
+}
+const std::string& Log::application() {
+    return state().application;
+}
+void Log::setQuiet(bool quiet) {
+    state().quiet = quiet;
+}
 
 void Log::info(std::string_view message) {
     if (!state().quiet) {
         printPrefixed(stdout, "", message);
     }
 }
-void Log::warning(std::string_view message) { printPrefixed(stderr, "warning: ", message); }
-void Log::error(std::string_view message) { printPrefixed(stderr, "error: ", message); }
+void Log::warning(std::string_view message) {
+    printPrefixed(stderr, "warning: ", message);
+}
+void Log::error(std::string_view message) {
+    printPrefixed(stderr, "error: ", message);
+}
 
 } // namespace mps

@@ -2,9 +2,8 @@
 
 #include "core/Error.hpp"
 
-#include <fmt/core.h>
-
 #include <algorithm>
+#include <fmt/core.h>
 #include <functional>
 #include <map>
 #include <memory>

@@ -3,7 +3,6 @@
 #include "core/Types.hpp"
 
 #include <Eigen/Core>
-
 #include <functional>
 
 namespace mps {

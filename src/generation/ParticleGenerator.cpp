@@ -4,11 +4,10 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 
-#include <fmt/core.h>
-
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <fmt/core.h>
 #include <map>
 
 namespace mps {
@@ -92,7 +91,8 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
         FluidBlock block;
         block.location = b.location();
         block.name = b.getOrDefault<std::string>("name", b.keyPath());
-        block.region = b.selectOrDefault<typename FluidRegion<Dim>::Registry>("type", "box").factory(b);
+        block.region =
+            b.selectOrDefault<typename FluidRegion<Dim>::Registry>("type", "box").factory(b);
         block.velocity = b.getOrDefault<Vector<Dim>>("velocity", Vector<Dim>::Zero());
         const std::array<std::string, 2> pressures{"zero", "hydrostatic"};
         block.pressure = b.getChoiceOrDefault("pressure", pressures, "hydrostatic") == "zero"
@@ -104,9 +104,10 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
         const Vector<Dim> hi = block.region->upperBound();
         const bool below = (lo.array() < tank_.min.array() - tol).any();
         if (below || (hi.array() > tank_.max.array() + tol).any()) {
-            b.fail(below ? "min" : "max", fmt::format("fluid block '{}' spans {} to {}, outside the tank {} to {}",
-                                   block.name, vectorText(lo), vectorText(hi),
-                                   vectorText(tank_.min), vectorText(tank_.max)));
+            b.fail(below ? "min" : "max",
+                   fmt::format("fluid block '{}' spans {} to {}, outside the tank {} to {}",
+                               block.name, vectorText(lo), vectorText(hi), vectorText(tank_.min),
+                               vectorText(tank_.max)));
         }
         if (block.pressure == InitialPressure::hydrostatic) {
             Vector<Dim> down = Vector<Dim>::Zero();
@@ -168,9 +169,8 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
         for (const auto& c : cells) {
             const Vector<Dim> x = cellCentre(c);
             // Hydrostatic start: p = rho |g| (surface - z), surface at the block's top face.
-            const double p = block.pressure == InitialPressure::hydrostatic
-                                 ? rhoG * (top - x[Dim - 1])
-                                 : 0.0;
+            const double p =
+                block.pressure == InitialPressure::hydrostatic ? rhoG * (top - x[Dim - 1]) : 0.0;
             set.add(ParticleKind::fluid, x, block.velocity, p);
         }
         Log::info("fluid block '{}': {} particles", block.name, cells.size());

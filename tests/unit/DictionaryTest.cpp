@@ -1,9 +1,9 @@
 #include "core/Dictionary.hpp"
+
 #include "core/Error.hpp"
 
-#include <gtest/gtest.h>
-
 #include <array>
+#include <gtest/gtest.h>
 #include <string>
 
 using mps::Dictionary;
@@ -112,7 +112,8 @@ TEST(Dictionary, UnknownKeysAreErrorsWithSuggestion) {
 }
 
 TEST(Dictionary, UnknownKeysInNestedDictionariesAndLists) {
-    auto d = Dictionary::fromString("a:\n  x: 1\n  y: 2\nl:\n  - x: 1\n  - x: 2\n    z: 3\n", "f.yaml");
+    auto d =
+        Dictionary::fromString("a:\n  x: 1\n  y: 2\nl:\n  - x: 1\n  - x: 2\n    z: 3\n", "f.yaml");
     d.subDict("a").get<double>("x");
     EXPECT_NE(errorOf([&] { d.checkUnknownKeys(); }).find("unknown key 'a.y'"), std::string::npos);
     d.subDict("a").get<double>("y");

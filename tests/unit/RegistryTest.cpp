@@ -1,8 +1,8 @@
-#include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 
-#include <gtest/gtest.h>
+#include "core/Dictionary.hpp"
 
+#include <gtest/gtest.h>
 #include <memory>
 #include <string>
 
@@ -54,10 +54,12 @@ TEST(Registry, DuplicateRegistrationIsAnError) {
     EXPECT_THROW(Shape::Registry::instance().add(
                      {"circle", {}, "again", [](double r) { return std::make_unique<Circle>(r); }}),
                  mps::Error);
-    EXPECT_THROW(Shape::Registry::instance().add(
-                     {"other", {"box"}, "alias clash",
-                      [](double r) { return std::make_unique<Circle>(r); }}),
-                 mps::Error);
+    EXPECT_THROW(
+        Shape::Registry::instance().add({"other",
+                                         {"box"},
+                                         "alias clash",
+                                         [](double r) { return std::make_unique<Circle>(r); }}),
+        mps::Error);
 }
 
 TEST(Registry, DictionarySelectionIsLocated) {

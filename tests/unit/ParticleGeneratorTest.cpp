@@ -1,0 +1,171 @@
+#include "generation/ParticleGenerator.hpp"
+
+#include "case/MpsSchemes.hpp"
+#include "case/TransportProperties.hpp"
+#include "core/Dictionary.hpp"
+#include "core/Log.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <set>
+
+using namespace mps;
+
+namespace {
+
+struct Generated {
+    ParticleSet<2> set;
+    int dummyLayers;
+};
+
+Generated
+generate(const std::string& generatorText, double spacing = 0.1,
+         const std::string& radii = "{numberDensity: 2.1, gradient: 2.1, laplacian: 3.1}") {
+    Log::setQuiet(true);
+    const auto schemesDict = Dictionary::fromString(
+        fmt::format("particleSpacing: {}\nkernel: KF5\neffectiveRadius: {}\n", spacing, radii),
+        "system/mpsSchemes.yaml");
+    const auto schemes = MpsSchemes::read(schemesDict);
+    const auto transport = TransportProperties<2>::read(
+        Dictionary::fromString("rho: 1000\ng: [0, -10]\n", "constant/transportProperties.yaml"));
+    const auto dict = Dictionary::fromString(generatorText, "system/generateParticlesDict.yaml");
+    ParticleGenerator<2> generator(dict, schemes, transport);
+    dict.checkUnknownKeys();
+    Generated g{generator.generate(), generator.tank().dummyLayers};
+    Log::setQuiet(false);
+    return g;
+}
+
+const std::string column = R"(tank: {min: [0, 0], max: [1.0, 0.6]}
+fluid:
+  - {name: column, min: [0, 0], max: [0.4, 0.5]}
+)";
+
+} // namespace
+
+TEST(ParticleGenerator, RequiredDummyLayersFollowTheLargestRadius) {
+    // Particles m layers out are m*l0 away and count when m*l0 < re.
+    EXPECT_EQ(ParticleGenerator<2>::requiredDummyLayers(2.1), 2);
+    EXPECT_EQ(ParticleGenerator<2>::requiredDummyLayers(3.1), 3);
+    EXPECT_EQ(ParticleGenerator<2>::requiredDummyLayers(3.0), 2);
+    EXPECT_EQ(ParticleGenerator<2>::requiredDummyLayers(4.0), 3);
+}
+
+TEST(ParticleGenerator, CountsOfFluidWallAndDummy) {
+    const auto g = generate(column);
+    EXPECT_EQ(g.dummyLayers, 3);
+    // Fluid: 4 x 5 cells of 0.1.
+    EXPECT_EQ(g.set.count(ParticleKind::fluid), 20u);
+    // Interior 10 x 6 cells, open top, 2 wall + 3 dummy layers: the outer box is 20 x 11 cells.
+    // Wall ring (layers 1-2): 14 x 8 - 10 x 6 = 52; dummy ring: 20 x 11 - 14 x 8 = 108.
+    EXPECT_EQ(g.set.count(ParticleKind::wall), 52u);
+    EXPECT_EQ(g.set.count(ParticleKind::dummy), 108u);
+    EXPECT_EQ(g.set.size(), 180u);
+}
+
+TEST(ParticleGenerator, ParticlesSitOnOneLatticeWithoutDuplicates) {
+    const auto g = generate(column);
+    std::set<std::pair<long, long>> cells;
+    for (const auto& x : g.set.positions()) {
+        // Centres at (i + 0.5) l0: x/l0 - 0.5 is a whole number (to round-off).
+        const double i = x.x() / 0.1 - 0.5;
+        const double j = x.y() / 0.1 - 0.5;
+        EXPECT_NEAR(i, std::round(i), 1e-9);
+        EXPECT_NEAR(j, std::round(j), 1e-9);
+        EXPECT_TRUE(cells.emplace(std::lround(i), std::lround(j)).second) << "duplicate particle";
+    }
+}
+
+TEST(ParticleGenerator, WallLayersAreNextToTheFluidAndDummiesBehind) {
+    const auto g = generate(column);
+    const auto& x = g.set.positions();
+    for (std::size_t k = 0; k < g.set.size(); ++k) {
+        // Chebyshev distance (in cells) from the tank interior [0,1] x [0, inf).
+        const double dx = std::max({0.0, -x[k].x(), x[k].x() - 1.0});
+        const double dy = std::max(0.0, -x[k].y());
+        const double layer = std::max(dx, dy) / 0.1 + 0.5;
+        switch (g.set.kinds()[k]) {
+        case ParticleKind::fluid:
+            EXPECT_EQ(layer, 0.5);
+            break;
+        case ParticleKind::wall:
+            EXPECT_GE(layer, 0.99);
+            EXPECT_LE(layer, 2.01);
+            break;
+        case ParticleKind::dummy:
+            EXPECT_GE(layer, 2.99);
+            EXPECT_LE(layer, 5.01);
+            break;
+        default:
+            ADD_FAILURE() << "unexpected kind";
+        }
+        EXPECT_LE(x[k].y(), 0.6) << "open top: nothing above the side walls";
+    }
+}
+
+TEST(ParticleGenerator, HydrostaticPressureFromTheBlockTop) {
+    const auto g = generate(column);
+    for (std::size_t k = 0; k < g.set.size(); ++k) {
+        if (g.set.kinds()[k] == ParticleKind::fluid) {
+            // p = rho |g| (0.5 - y), with rho = 1000 and |g| = 10.
+            EXPECT_NEAR(g.set.pressure()[k], 1.0e4 * (0.5 - g.set.positions()[k].y()), 1e-9);
+        } else {
+            EXPECT_EQ(g.set.pressure()[k], 0.0);
+        }
+    }
+}
+
+TEST(ParticleGenerator, ZeroPressureVelocityAndClosedTop) {
+    const auto g = generate(
+        R"(tank: {min: [0, 0], max: [0.4, 0.4], openTop: false, wallLayers: 1, dummyLayers: 1}
+fluid:
+  - {min: [0, 0], max: [0.2, 0.2], velocity: [1.5, 0], pressure: zero}
+)");
+    EXPECT_EQ(g.set.count(ParticleKind::fluid), 4u);
+    // Closed 4 x 4 interior: wall ring 6 x 6 - 16 = 20, dummy ring 8 x 8 - 36 = 28.
+    EXPECT_EQ(g.set.count(ParticleKind::wall), 20u);
+    EXPECT_EQ(g.set.count(ParticleKind::dummy), 28u);
+    for (std::size_t k = 0; k < g.set.size(); ++k) {
+        if (g.set.kinds()[k] == ParticleKind::fluid) {
+            EXPECT_EQ(g.set.pressure()[k], 0.0);
+            EXPECT_EQ(g.set.velocities()[k].x(), 1.5);
+        }
+    }
+}
+
+TEST(ParticleGenerator, BlocksSideBySideDoNotOverlap) {
+    const auto g = generate(R"(tank: {min: [0, 0], max: [1, 1]}
+fluid:
+  - {min: [0, 0], max: [0.3, 0.2]}
+  - {min: [0.3, 0], max: [0.6, 0.2]}
+)");
+    EXPECT_EQ(g.set.count(ParticleKind::fluid), 12u);
+}
+
+TEST(ParticleGenerator, BadGeometryIsReported) {
+    auto message = [](const std::string& text) -> std::string {
+        try {
+            generate(text);
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "no error";
+    };
+    EXPECT_NE(
+        message("tank: {min: [0, 0], max: [1, 1]}\nfluid:\n  - {min: [0, 0], max: [0.04, 0.2]}\n")
+            .find("holds no particle"),
+        std::string::npos);
+    EXPECT_NE(
+        message("tank: {min: [0, 0], max: [1, 1]}\nfluid:\n  - {min: [0.5, 0], max: [0.3, 0.2]}\n")
+            .find("box is empty"),
+        std::string::npos);
+    EXPECT_NE(message("tank: {min: [0, 0], max: [1, 1]}\nfluid: []\n").find("no fluid block"),
+              std::string::npos);
+    EXPECT_NE(message("tank: {min: [0, 0], max: [1, 1]}\nfluid:\n  - {type: sphere}\n")
+                  .find("unknown fluid region type 'sphere'"),
+              std::string::npos);
+    EXPECT_NE(message("tank: {min: [0, 0], max: [1, 1], dummyLayers: many}\nfluid:\n  - {min: [0, "
+                      "0], max: [0.2, 0.2]}\n")
+                  .find("expected 'auto' or a whole number"),
+              std::string::npos);
+}
