@@ -501,6 +501,13 @@ Dictionary Dictionary::subDictOrEmpty(const std::string& key) const {
     return subDict(key);
 }
 
+Dictionary Dictionary::modelCoeffs(const std::string& key) const {
+    if (isDict(key)) {
+        return subDict(key);
+    }
+    return Dictionary(shared_, std::make_unique<YAML::Node>(YAML::NodeType::Map), childPath(key));
+}
+
 std::vector<Dictionary> Dictionary::dictList(const std::string& key) const {
     const YAML::Node node = required(key);
     if (!node.IsSequence()) {

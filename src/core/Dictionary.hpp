@@ -102,12 +102,17 @@ public:
     Dictionary subDict(const std::string& key) const;
     //- Sub-dictionary, or an empty one (whose reads all default) when the key is absent.
     Dictionary subDictOrEmpty(const std::string& key) const;
+    //- Coefficients of a model selected at key, which may be written as a name ("kernel: KF5")
+    //  or as a map with the name and coefficients ("kernel: {type: KF1, alpha: 0.3}"): the map
+    //  in the second case, an empty dictionary at the same key path in the first (so defaulted
+    //  coefficients are echoed and checked with the rest of the file).
+    Dictionary modelCoeffs(const std::string& key) const;
     //- A sequence of maps (e.g. a list of fluid blocks).
     std::vector<Dictionary> dictList(const std::string& key) const;
     std::vector<Dictionary> dictListOrEmpty(const std::string& key) const;
 
     //- Throw an Error located at a key (or at this dictionary when key is empty), with the key
-    //path.
+    // path.
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
     //- Throw on the first key, anywhere in this dictionary's subtree, that was never read, listing

@@ -150,3 +150,24 @@ TEST(Dictionary, MissingFileAndMissingKey) {
     const auto missing = errorOf([&] { d.get<double>("b"); });
     EXPECT_NE(missing.find("missing required key 'b'"), std::string::npos) << missing;
 }
+
+TEST(Dictionary, ModelCoefficientsInBothForms) {
+    auto scalarForm = Dictionary::fromString("kernel: KF5\n", "s.yaml");
+    const auto none = scalarForm.modelCoeffs("kernel");
+    EXPECT_EQ(none.keyPath(), "kernel");
+    EXPECT_DOUBLE_EQ(none.getOrDefault("alpha", 0.5, Range::positive()), 0.5);
+    scalarForm.get<std::string>("kernel");
+    EXPECT_NO_THROW(scalarForm.checkUnknownKeys());
+    EXPECT_EQ(scalarForm.echo().front(), "kernel.alpha: 0.5 (default)");
+
+    auto mapForm = Dictionary::fromString("kernel: {type: KF1, alpha: 0.3, beta: 1}\n", "m.yaml");
+    const auto coeffs = mapForm.modelCoeffs("kernel");
+    EXPECT_EQ(coeffs.get<std::string>("type"), "KF1");
+    EXPECT_DOUBLE_EQ(coeffs.getOrDefault("alpha", 0.5, Range::positive()), 0.3);
+    try {
+        mapForm.checkUnknownKeys();
+        FAIL() << "beta is not a coefficient of the model";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown key 'kernel.beta'"), std::string::npos);
+    }
+}
