@@ -1,0 +1,28 @@
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+namespace mps {
+
+//- Write `target` so that it is, at every instant, either the old complete file or the new
+//  complete file: a killed run never leaves a half-written time behind.
+//
+//  `writer` is called with a temporary path in the same directory as the target
+//  (".<name>.tmp.<pid>.<n>"; same directory so the final rename stays on one file system and
+//  is atomic) and must create that file completely. The temporary is then flushed to disk
+//  (fsync), renamed over the target, and the directory is fsynced so the rename itself
+//  survives a power loss.
+//
+//  On any failure (missing directory, writer throws, writer did not create the file, fsync or
+//  rename fails) the temporary is removed, the target is untouched and an mps::Error naming
+//  the target is thrown.
+void writeFileAtomically(const std::filesystem::path& target,
+                         const std::function<void(const std::filesystem::path& tmp)>& writer);
+
+//- Prefix of every temporary writeFileAtomically creates for `target` ("." + filename +
+//  ".tmp."), so tests and cleanup tools can check that nothing was left behind.
+std::string atomicTemporaryPrefix(const std::filesystem::path& target);
+
+} // namespace mps
