@@ -1,6 +1,7 @@
 #include "case/MpsSchemes.hpp"
 
 #include "core/Dictionary.hpp"
+#include "operators/Gradient.hpp"
 
 #include <algorithm>
 
@@ -22,6 +23,10 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict) {
     s.radiiInSpacings.numberDensity = radii.getOrDefault("numberDensity", 2.1, radius);
     s.radiiInSpacings.gradient = radii.getOrDefault("gradient", 2.1, radius);
     s.radiiInSpacings.laplacian = radii.getOrDefault("laplacian", 3.1, radius);
+
+    // Pressure gradient (eqs 6-7). The scheme names are the same in 2D and 3D; the solver
+    // builds the scheme of its dimension from the name.
+    s.gradientScheme = dict.selectOrDefault<GradientScheme<2>::Registry>("gradient", "CMPS").name;
 
     dict.checkUnknownKeys();
     return s;

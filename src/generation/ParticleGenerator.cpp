@@ -176,15 +176,31 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
         Log::info("fluid block '{}': {} particles", block.name, cells.size());
     }
 
-    // ---- walls and dummies: layers around the interior, Chebyshev distance ----
+    addWalls(set);
+    Log::info("tank: {} wall particles in {} layers, {} dummy particles in {} layers",
+              set.count(ParticleKind::wall), tank_.wallLayers, set.count(ParticleKind::dummy),
+              tank_.dummyLayers);
+    return set;
+}
+
+template <int Dim>
+ParticleSet<Dim> ParticleGenerator<Dim>::filledTank() const {
+    ParticleSet<Dim> set;
+    tank_.interior.forEach([&](const auto& c) { set.add(ParticleKind::fluid, cellCentre(c)); });
+    addWalls(set);
+    return set;
+}
+
+template <int Dim>
+void ParticleGenerator<Dim>::addWalls(ParticleSet<Dim>& set) const {
+    // Layers around the interior at Chebyshev distance 1..wallLayers are wall, beyond dummy.
+    const auto& in = tank_.interior;
     const int layers = tank_.wallLayers + tank_.dummyLayers;
     LatticeBox<Dim> outer = in;
     for (int d = 0; d < Dim; ++d) {
         outer.lower[d] -= layers;
         outer.upper[d] += (d == Dim - 1 && tank_.openTop) ? 0 : layers;
     }
-    std::size_t walls = 0;
-    std::size_t dummies = 0;
     outer.forEach([&](const auto& c) {
         long layer = 0;
         for (int d = 0; d < Dim; ++d) {
@@ -197,11 +213,7 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
         }
         const bool wall = layer <= tank_.wallLayers;
         set.add(wall ? ParticleKind::wall : ParticleKind::dummy, cellCentre(c));
-        ++(wall ? walls : dummies);
     });
-    Log::info("tank: {} wall particles in {} layers, {} dummy particles in {} layers", walls,
-              tank_.wallLayers, dummies, tank_.dummyLayers);
-    return set;
 }
 
 template class ParticleGenerator<2>;

@@ -46,6 +46,10 @@ public:
     //  or a block with no particle.
     ParticleSet<Dim> generate() const;
 
+    //- The tank's wall and dummy particles with every interior cell filled with fluid: the
+    //  reference for checking that the wall and dummy layers complete every neighbourhood.
+    ParticleSet<Dim> filledTank() const;
+
     const Tank& tank() const { return tank_; }
     const std::vector<FluidBlock>& blocks() const { return blocks_; }
 
@@ -56,6 +60,8 @@ public:
 
 private:
     Vector<Dim> cellCentre(const typename LatticeBox<Dim>::Cell& c) const;
+    //- Append the wall and dummy layers around the tank interior.
+    void addWalls(ParticleSet<Dim>& set) const;
 
     double spacing_;
     Tank tank_;

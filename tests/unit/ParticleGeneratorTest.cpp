@@ -4,6 +4,7 @@
 #include "case/TransportProperties.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Log.hpp"
+#include "generation/NumberDensityReport.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -168,4 +169,33 @@ TEST(ParticleGenerator, BadGeometryIsReported) {
                       "0], max: [0.2, 0.2]}\n")
                   .find("expected 'auto' or a whole number"),
               std::string::npos);
+}
+
+TEST(ParticleGenerator, AutoDummyLayersCompleteEveryWallNeighbourhoodForEveryKernel) {
+    Log::setQuiet(true);
+    const auto transport = TransportProperties<2>::read(
+        Dictionary::fromString("{}", "constant/transportProperties.yaml"));
+    for (const std::string kernel : {"KF1", "KF2", "KF3", "KF4", "KF5", "KF6"}) {
+        for (const std::string dummy : {"auto", "0"}) {
+            const auto schemes = MpsSchemes::read(Dictionary::fromString(
+                fmt::format("particleSpacing: 0.1\nkernel: {}\n", kernel), "s.yaml"));
+            const auto dict = Dictionary::fromString(
+                fmt::format("tank: {{min: [0, 0], max: [1, 1], dummyLayers: {}}}\n"
+                            "fluid:\n  - {{min: [0, 0], max: [0.5, 0.5]}}\n",
+                            dummy),
+                "g.yaml");
+            const ParticleGenerator<2> generator(dict, schemes, transport);
+            const auto report = checkWallCompleteness(generator, schemes, 0.97);
+            if (dummy == "auto") {
+                // Complete neighbourhood: the same lattice sum as n0, to round-off.
+                EXPECT_NEAR(report.minRatio, 1.0, 1e-12) << kernel;
+                EXPECT_EQ(report.belowBeta, 0u) << kernel;
+            } else {
+                // Two wall layers and nothing behind: the outer layer misses its outer neighbours.
+                EXPECT_LT(report.minRatio, 0.97) << kernel;
+                EXPECT_GT(report.belowBeta, 0u) << kernel;
+            }
+        }
+    }
+    Log::setQuiet(false);
 }

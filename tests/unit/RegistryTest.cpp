@@ -46,7 +46,7 @@ TEST(Registry, UnknownNameListsValidNames) {
         Shape::Registry::instance().create("triangle", 1.0);
         FAIL() << "expected an error";
     } catch (const mps::Error& e) {
-        EXPECT_STREQ(e.what(), "unknown shape 'triangle'\n  valid shapes: square (box), circle");
+        EXPECT_STREQ(e.what(), "unknown shape 'triangle'\n  valid shapes: circle, square (box)");
     }
 }
 
@@ -72,7 +72,7 @@ TEST(Registry, DictionarySelectionIsLocated) {
         EXPECT_NE(msg.find("system/s.yaml:1:8: key 'shape': unknown shape 'hexagon'"),
                   std::string::npos)
             << msg;
-        EXPECT_NE(msg.find("valid shapes: square (box), circle"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("valid shapes: circle, square (box)"), std::string::npos) << msg;
     }
     EXPECT_EQ(d.select<Shape::Registry>("other").name, "square");
     EXPECT_EQ(d.selectOrDefault<Shape::Registry>("absent", "circle").name, "circle");

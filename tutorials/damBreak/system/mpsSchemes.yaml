@@ -17,3 +17,7 @@ effectiveRadius:
   numberDensity: 2.1   # eq (3): number density and free-surface detection
   gradient: 2.1        # eqs (6)-(7): pressure gradient
   laplacian: 3.1       # eq (8): viscosity and pressure Poisson equation
+
+# Pressure gradient: standard (eq 6) | minimumPressure (Koshizuka, Nobe & Oka 1998) |
+# CMPS (eq 7, Khayyer & Gotoh 2008: pairwise antisymmetric, conserves momentum). Default CMPS.
+gradient: CMPS

@@ -7,6 +7,7 @@
 #include "core/Application.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Log.hpp"
+#include "generation/NumberDensityReport.hpp"
 #include "generation/ParticleGenerator.hpp"
 #include "io/TimeWriter.hpp"
 
@@ -34,11 +35,24 @@ int main(int argc, char** argv) {
         transportDict.logSettings();
         generateDict.logSettings();
 
-        const auto particles = generator.generate();
+        auto particles = generator.generate();
         mps::Log::info("{} particles: {} fluid, {} wall, {} dummy", particles.size(),
                        particles.count(mps::ParticleKind::fluid),
                        particles.count(mps::ParticleKind::wall),
                        particles.count(mps::ParticleKind::dummy));
+
+        // beta = 0.97 (Koshizuka & Oka 1996) is the free-surface threshold: a wall particle
+        // below it would be taken for a surface particle by the solver.
+        constexpr double beta = 0.97;
+        const auto walls = mps::checkWallCompleteness(generator, schemes, beta);
+        mps::Log::info("walls with the tank full: min n/n0 = {:.6f} (n0 = {:.6g})", walls.minRatio,
+                       walls.n0);
+        if (walls.belowBeta > 0) {
+            mps::Log::warning("{} wall particles have n/n0 < {} even with the tank full: add dummy "
+                              "layers (tank.dummyLayers)",
+                              walls.belowBeta, beta);
+        }
+        mps::fillNumberDensity(particles, schemes);
 
         if (options.dryRun) {
             mps::Log::info("dry run: nothing written");

@@ -1,0 +1,51 @@
+#include "generation/NumberDensityReport.hpp"
+
+#include "neighbourSearch/NeighbourSearch.hpp"
+#include "operators/NumberDensity.hpp"
+#include "operators/ReferenceDensity.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace mps {
+
+template <int Dim>
+void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes& schemes) {
+    const double re = schemes.reNumberDensity();
+    NeighbourList list;
+    NeighbourSearch<Dim>(re).build(set.positions(), list);
+    numberDensity(list, *schemes.kernel, re, set.numberDensity()); // eq (3)
+}
+
+template <int Dim>
+WallCompleteness checkWallCompleteness(const ParticleGenerator<Dim>& generator,
+                                       const MpsSchemes& schemes, double beta) {
+    auto full = generator.filledTank();
+    fillNumberDensity(full, schemes);
+    const double re = schemes.reNumberDensity();
+    const auto& tank = generator.tank();
+
+    WallCompleteness report;
+    report.n0 = referenceDensity<Dim>(*schemes.kernel, re, schemes.particleSpacing).n0;
+    report.minRatio = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < full.size(); ++i) {
+        const bool nearOpenTop =
+            tank.openTop && full.positions()[i][Dim - 1] > tank.max[Dim - 1] - re;
+        if (!isWallLike(full.kinds()[i]) || nearOpenTop) {
+            continue;
+        }
+        const double ratio = full.numberDensity()[i] / report.n0;
+        report.minRatio = std::min(report.minRatio, ratio);
+        report.belowBeta += ratio < beta;
+    }
+    return report;
+}
+
+template void fillNumberDensity<2>(ParticleSet<2>&, const MpsSchemes&);
+template void fillNumberDensity<3>(ParticleSet<3>&, const MpsSchemes&);
+template WallCompleteness checkWallCompleteness<2>(const ParticleGenerator<2>&, const MpsSchemes&,
+                                                   double);
+template WallCompleteness checkWallCompleteness<3>(const ParticleGenerator<3>&, const MpsSchemes&,
+                                                   double);
+
+} // namespace mps

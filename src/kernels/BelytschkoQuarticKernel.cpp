@@ -1,0 +1,25 @@
+#include "kernels/BelytschkoQuarticKernel.hpp"
+
+namespace mps {
+
+double BelytschkoQuarticKernel::weight(double r, double re) const {
+    if (r >= re) {
+        return 0.0;
+    }
+    const double q = r / re;
+    return 1.0 + q * q * (-6.0 + q * (8.0 - 3.0 * q)); // seed Table 1, KF3
+}
+
+namespace {
+
+RegisterModel<Kernel::Registry> registerBelytschkoQuartic{
+    {"KF3",
+     {"belytschkoQuartic"},
+     "quartic polynomial 1 - 6q^2 + 8q^3 - 3q^4; no coefficients",
+     [](const Dictionary&) -> std::unique_ptr<Kernel> {
+         return std::make_unique<BelytschkoQuarticKernel>();
+     }}};
+
+} // namespace
+
+} // namespace mps

@@ -1,0 +1,30 @@
+#include "kernels/CubicSplineKernel.hpp"
+
+namespace mps {
+
+double CubicSplineKernel::weight(double r, double re) const {
+    if (r >= re) {
+        return 0.0;
+    }
+    const double q = r / re;
+    // seed Table 1, KF6, second piece divided by 4
+    if (q <= 0.5) {
+        return 1.0 + q * q * (-6.0 + 6.0 * q);
+    }
+    const double a = 1.0 - q;
+    return 2.0 * a * a * a;
+}
+
+namespace {
+
+RegisterModel<Kernel::Registry> registerCubicSpline{
+    {"KF6",
+     {"cubicSpline"},
+     "cubic B-spline with h = re/2 (Shao & Lo 2003), C2; no coefficients",
+     [](const Dictionary&) -> std::unique_ptr<Kernel> {
+         return std::make_unique<CubicSplineKernel>();
+     }}};
+
+} // namespace
+
+} // namespace mps

@@ -1,0 +1,30 @@
+#include "kernels/KoshizukaOkaKernel.hpp"
+
+namespace mps {
+
+double KoshizukaOkaKernel::weight(double r, double re) const {
+    if (r >= re) {
+        return 0.0;
+    }
+    const double q = r / re;
+    // seed Table 1, KF4, with the first piece's bracket corrected
+    if (q <= 0.5) {
+        return 2.0 - 4.0 * q * q;
+    }
+    const double a = 1.0 - q;
+    return 4.0 * a * a;
+}
+
+namespace {
+
+RegisterModel<Kernel::Registry> registerKoshizukaOka{
+    {"KF4",
+     {"koshizukaOka"},
+     "piecewise quadratic 2 - 4q^2 | 4(1 - q)^2, C1 at q = 1/2; no coefficients",
+     [](const Dictionary&) -> std::unique_ptr<Kernel> {
+         return std::make_unique<KoshizukaOkaKernel>();
+     }}};
+
+} // namespace
+
+} // namespace mps

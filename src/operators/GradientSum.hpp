@@ -1,0 +1,48 @@
+#pragma once
+
+#include "core/Types.hpp"
+#include "kernels/Kernel.hpp"
+#include "neighbourSearch/NeighbourList.hpp"
+#include "operators/OperatorChecks.hpp"
+
+#include <cstdint>
+#include <span>
+
+namespace mps::detail {
+
+//- The loop shared by every gradient scheme:
+//    grad_i = (d/n0) sum_{j != i, participating, 0 < r < re} c(i, j) (x_j - x_i) w(r) / r^2
+//  for participating i, zero for the others. Each i writes only grad[i].
+template <int Dim, class PairCoefficient>
+void gradientSum(const char* op, std::span<const Vector<Dim>> x, const NeighbourList& list,
+                 const Kernel& kernel, double re, double n0, std::span<const double> phi,
+                 std::span<const std::uint8_t> participates, std::span<Vector<Dim>> grad,
+                 PairCoefficient coefficient) {
+    requireRadius(op, list, re);
+    requireFieldSize(op, "x", x.size(), list);
+    requireFieldSize(op, "phi", phi.size(), list);
+    requireFieldSize(op, "participates", participates.size(), list);
+    requireFieldSize(op, "grad", grad.size(), list);
+    if (!(n0 > 0.0)) {
+        throw Error(fmt::format("{}: reference number density n0 = {} must be positive", op, n0));
+    }
+    const double factor = Dim / n0;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        Vector<Dim> sum = Vector<Dim>::Zero();
+        if (participates[i]) {
+            const auto neighbours = list.of(i);
+            const auto distances = list.distancesOf(i);
+            for (std::size_t k = 0; k < neighbours.size(); ++k) {
+                const Index j = neighbours[k];
+                const double r = distances[k];
+                if (!participates[j] || !(r > 0.0) || r >= re) {
+                    continue;
+                }
+                sum += (coefficient(i, j) * kernel.weight(r, re) / (r * r)) * (x[j] - x[i]);
+            }
+        }
+        grad[i] = factor * sum;
+    }
+}
+
+} // namespace mps::detail

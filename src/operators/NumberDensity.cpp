@@ -1,0 +1,22 @@
+#include "operators/NumberDensity.hpp"
+
+#include "operators/OperatorChecks.hpp"
+
+namespace mps {
+
+void numberDensity(const NeighbourList& list, const Kernel& kernel, double re,
+                   std::span<double> n) {
+    detail::requireRadius("number density", list, re);
+    detail::requireFieldSize("number density", "n", n.size(), list);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        double sum = 0.0;
+        for (const double r : list.distancesOf(i)) {
+            if (r < re) {
+                sum += kernel.weight(r, re); // eq (3)
+            }
+        }
+        n[i] = sum;
+    }
+}
+
+} // namespace mps
