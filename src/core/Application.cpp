@@ -33,6 +33,7 @@ Application::Application(std::string name, std::string description)
     cli_->add_flag("--dry-run", options_.dryRun,
                    "Read and check every dictionary, print the resolved settings, write nothing");
     cli_->set_help_flag("-h,--help", "Print this help and exit");
+    cli_->footer("Long options also take one dash, as in OpenFOAM: -case DIR, -dry-run, -help.");
 }
 
 Application::~Application() = default;
