@@ -16,10 +16,10 @@ namespace mps {
 //  recompute them). Within a row, neighbours are in increasing index order, which makes every
 //  sum over them deterministic.
 struct NeighbourList {
-    double radius = 0.0;                 // search radius the list was built for
-    std::vector<std::size_t> offsets;    // size N+1
-    std::vector<Index> neighbours;       // size offsets[N]
-    std::vector<double> distances;       // size offsets[N]
+    double radius = 0.0;              // search radius the list was built for
+    std::vector<std::size_t> offsets; // size N+1
+    std::vector<Index> neighbours;    // size offsets[N]
+    std::vector<double> distances;    // size offsets[N]
 
     std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
     std::size_t pairCount() const { return neighbours.size(); }

@@ -1,0 +1,248 @@
+#include "neighbourSearch/CellList.hpp"
+
+#include "core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+#include <limits>
+#include <numeric>
+#include <string>
+
+namespace mps {
+
+namespace {
+
+//- Cell order: lexicographic with the last axis slowest, the order of the dense flat index.
+template <int Dim>
+bool cellLess(const std::array<std::int32_t, Dim>& a, const std::array<std::int32_t, Dim>& b) {
+    for (int d = Dim - 1; d >= 0; --d) {
+        if (a[d] != b[d]) {
+            return a[d] < b[d];
+        }
+    }
+    return false;
+}
+
+template <int Dim>
+std::string formatPoint(const Vector<Dim>& p) {
+    std::string s = "(";
+    for (int d = 0; d < Dim; ++d) {
+        s += fmt::format("{}{}", d == 0 ? "" : ", ", p[d]);
+    }
+    return s + ")";
+}
+
+} // namespace
+
+template <int Dim>
+CellList<Dim>::CellList(double minCellSize, double maxCellsPerParticle)
+    : maxCellsPerParticle_(maxCellsPerParticle), cellSize_(minCellSize * (1.0 + sizeMargin)) {
+    if (!(std::isfinite(minCellSize) && minCellSize > 0.0)) {
+        throw Error(fmt::format("neighbour search: the cell size must be positive and finite, "
+                                "got {}",
+                                minCellSize));
+    }
+    if (!(std::isfinite(maxCellsPerParticle) && maxCellsPerParticle > 0.0)) {
+        throw Error(fmt::format("neighbour search: maxCellsPerParticle must be positive and "
+                                "finite, got {}",
+                                maxCellsPerParticle));
+    }
+}
+
+template <int Dim>
+void CellList<Dim>::checkAndBound(std::span<const Vector<Dim>> x) {
+    Vector<Dim> lo = Vector<Dim>::Constant(std::numeric_limits<double>::infinity());
+    Vector<Dim> hi = -lo;
+    std::array<std::size_t, Dim> loAt{};
+    std::array<std::size_t, Dim> hiAt{};
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        for (int d = 0; d < Dim; ++d) {
+            const double v = x[i][d];
+            if (!std::isfinite(v)) {
+                throw Error(fmt::format("neighbour search: particle {} has a non-finite position "
+                                        "{}; the run has blown up or the input is corrupt",
+                                        i, formatPoint<Dim>(x[i])));
+            }
+            if (v < lo[d]) {
+                lo[d] = v;
+                loAt[d] = i;
+            }
+            if (v > hi[d]) {
+                hi[d] = v;
+                hiAt[d] = i;
+            }
+        }
+    }
+    origin_ = lo;
+    for (int d = 0; d < Dim; ++d) {
+        const double cells = std::floor((hi[d] - lo[d]) / cellSize_) + 1.0;
+        if (!(cells <= static_cast<double>(maxCellsPerAxis))) {
+            throw Error(fmt::format(
+                "neighbour search: particles span {} along axis {} (particle {} at {} to "
+                "particle {} at {}), more than 2^30 cells of size {}; a particle has probably "
+                "been flung far away (the run has blown up)",
+                hi[d] - lo[d], d, loAt[d], formatPoint<Dim>(x[loAt[d]]), hiAt[d],
+                formatPoint<Dim>(x[hiAt[d]]), cellSize_));
+        }
+        axisCells_[d] = static_cast<std::int32_t>(cells);
+    }
+}
+
+template <int Dim>
+std::size_t CellList<Dim>::flatIndex(const Coord& c) const {
+    std::size_t flat = 0;
+    for (int d = Dim - 1; d >= 0; --d) {
+        flat = flat * static_cast<std::size_t>(axisCells_[d]) + static_cast<std::size_t>(c[d]);
+    }
+    return flat;
+}
+
+template <int Dim>
+void CellList<Dim>::bin(std::span<const Vector<Dim>> x) {
+    const std::size_t n = x.size();
+    if (n > static_cast<std::size_t>(std::numeric_limits<Index>::max())) {
+        throw Error(fmt::format("neighbour search: {} particles exceed the Index range", n));
+    }
+    coords_.resize(n);
+    order_.resize(n);
+    slotOf_.resize(n);
+    sortedX_.resize(n);
+    if (n == 0) {
+        axisCells_ = Coord{};
+        origin_ = Vector<Dim>::Zero();
+        dense_ = true;
+        cellStart_.assign(1, 0);
+        sparseCells_.clear();
+        return;
+    }
+    checkAndBound(x);
+
+    // Independent per point (parallelisable).
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int d = 0; d < Dim; ++d) {
+            const auto c =
+                static_cast<std::int32_t>(std::floor((x[i][d] - origin_[d]) / cellSize_));
+            coords_[i][d] = std::clamp(c, std::int32_t{0}, axisCells_[d] - 1);
+        }
+    }
+
+    double gridCells = 1.0;
+    for (int d = 0; d < Dim; ++d) {
+        gridCells *= static_cast<double>(axisCells_[d]);
+    }
+    dense_ = gridCells <= std::max(minDenseCells, maxCellsPerParticle_ * static_cast<double>(n));
+    if (dense_) {
+        sortDense(static_cast<std::size_t>(gridCells));
+    } else {
+        sortSparse();
+    }
+
+    // Independent per slot (parallelisable).
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto i = static_cast<std::size_t>(order_[k]);
+        slotOf_[i] = static_cast<Index>(k);
+        sortedX_[k] = x[i];
+    }
+}
+
+template <int Dim>
+void CellList<Dim>::sortDense(std::size_t cellCount) {
+    const std::size_t n = coords_.size();
+    sparseCells_.clear();
+    flat_.resize(n);
+    cellStart_.assign(cellCount + 1, 0);
+    // Counting sort. Count pass (parallelisable with per-thread histograms).
+    for (std::size_t i = 0; i < n; ++i) {
+        flat_[i] = flatIndex(coords_[i]);
+        ++cellStart_[flat_[i] + 1];
+    }
+    // Exclusive prefix sum: cellStart_[c] = first slot of cell c.
+    std::inclusive_scan(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
+    // Fill pass in increasing point index: the sort is stable. cellStart_[c] is used as the
+    // cursor of cell c and ends at the start of cell c+1, so shifting by one restores it.
+    for (std::size_t i = 0; i < n; ++i) {
+        order_[static_cast<std::size_t>(cellStart_[flat_[i]]++)] = static_cast<Index>(i);
+    }
+    std::copy_backward(cellStart_.begin(), cellStart_.end() - 1, cellStart_.end());
+    cellStart_[0] = 0;
+}
+
+template <int Dim>
+void CellList<Dim>::sortSparse() {
+    const std::size_t n = coords_.size();
+    flat_.clear();
+    std::iota(order_.begin(), order_.end(), Index{0});
+    // Comparison sort with the point index as tie-break: same order as the stable counting sort.
+    std::sort(order_.begin(), order_.end(), [this](Index a, Index b) {
+        const auto& ca = coords_[static_cast<std::size_t>(a)];
+        const auto& cb = coords_[static_cast<std::size_t>(b)];
+        if (cellLess<Dim>(ca, cb)) {
+            return true;
+        }
+        if (cellLess<Dim>(cb, ca)) {
+            return false;
+        }
+        return a < b;
+    });
+    sparseCells_.clear();
+    cellStart_.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto& c = coords_[static_cast<std::size_t>(order_[k])];
+        if (k == 0 || c != sparseCells_.back()) {
+            sparseCells_.push_back(c);
+            cellStart_.push_back(static_cast<Index>(k));
+        }
+    }
+    cellStart_.push_back(static_cast<Index>(n));
+}
+
+template <int Dim>
+int CellList<Dim>::neighbourRanges(std::size_t i, Ranges& out) const {
+    const Coord& c = coords_[i];
+    int count = 0;
+    // Rows of three cells along axis 0, visited with the last axis slowest so that the runs come
+    // out in increasing slot order.
+    constexpr int rows = maxRanges;
+    for (int row = 0; row < rows; ++row) {
+        Coord first = c;
+        Coord last = c;
+        bool inside = true;
+        int code = row;
+        for (int d = 1; d < Dim; ++d) {
+            const int offset = code % 3 - 1;
+            code /= 3;
+            const std::int32_t cd = c[d] + offset;
+            inside = inside && cd >= 0 && cd < axisCells_[d];
+            first[d] = cd;
+            last[d] = cd;
+        }
+        if (!inside) {
+            continue;
+        }
+        first[0] = std::max(c[0] - 1, 0);
+        last[0] = std::min(c[0] + 1, axisCells_[0] - 1);
+        Range r;
+        if (dense_) {
+            r.begin = static_cast<std::size_t>(cellStart_[flatIndex(first)]);
+            r.end = static_cast<std::size_t>(cellStart_[flatIndex(last) + 1]);
+        } else {
+            const auto lo =
+                std::lower_bound(sparseCells_.begin(), sparseCells_.end(), first, cellLess<Dim>);
+            const auto hi = std::upper_bound(lo, sparseCells_.end(), last, cellLess<Dim>);
+            r.begin = static_cast<std::size_t>(
+                cellStart_[static_cast<std::size_t>(lo - sparseCells_.begin())]);
+            r.end = static_cast<std::size_t>(
+                cellStart_[static_cast<std::size_t>(hi - sparseCells_.begin())]);
+        }
+        if (r.begin < r.end) {
+            out[static_cast<std::size_t>(count++)] = r;
+        }
+    }
+    return count;
+}
+
+template class CellList<2>;
+template class CellList<3>;
+
+} // namespace mps

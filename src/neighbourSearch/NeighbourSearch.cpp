@@ -1,0 +1,186 @@
+#include "neighbourSearch/NeighbourSearch.hpp"
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+
+namespace mps {
+
+namespace {
+
+double checkedRadius(double radius) {
+    // radius^2 must be a positive finite double too: the inclusion test compares squares.
+    if (!(radius > 0.0 && std::isfinite(radius * radius) && radius * radius > 0.0)) {
+        throw Error(fmt::format("neighbour search: the radius must be positive, between 1e-150 "
+                                "and 1e150, got {}",
+                                radius));
+    }
+    return radius;
+}
+
+//- The documented inclusion metric: axes summed in order, so every caller rounds alike.
+template <int Dim>
+inline double squaredDistance(const Vector<Dim>& a, const Vector<Dim>& b) {
+    double d2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+        const double delta = a[d] - b[d];
+        d2 += delta * delta;
+    }
+    return d2;
+}
+
+//- Sort one row by neighbour index, carrying the distances. Rows of cell-sorted particles are
+//  already in order (runs come in increasing slot order), so the check is the common path.
+void sortRow(Index* ids, double* dist, std::size_t len,
+             std::vector<std::pair<Index, double>>& scratch) {
+    if (std::is_sorted(ids, ids + len)) {
+        return;
+    }
+    constexpr std::size_t insertionLimit = 32;
+    if (len <= insertionLimit) {
+        for (std::size_t a = 1; a < len; ++a) {
+            const Index id = ids[a];
+            const double r = dist[a];
+            std::size_t b = a;
+            for (; b > 0 && ids[b - 1] > id; --b) {
+                ids[b] = ids[b - 1];
+                dist[b] = dist[b - 1];
+            }
+            ids[b] = id;
+            dist[b] = r;
+        }
+        return;
+    }
+    scratch.resize(len);
+    for (std::size_t a = 0; a < len; ++a) {
+        scratch[a] = {ids[a], dist[a]};
+    }
+    std::sort(scratch.begin(), scratch.end(),
+              [](const auto& p, const auto& q) { return p.first < q.first; });
+    for (std::size_t a = 0; a < len; ++a) {
+        ids[a] = scratch[a].first;
+        dist[a] = scratch[a].second;
+    }
+}
+
+} // namespace
+
+template <int Dim>
+NeighbourSearch<Dim>::NeighbourSearch(double radius, double maxCellsPerParticle)
+    : radius_(checkedRadius(radius)), cells_(radius, maxCellsPerParticle) {}
+
+template <int Dim>
+std::size_t NeighbourSearch<Dim>::countRow(std::size_t i, double radius2) const {
+    const auto xs = cells_.sortedPositions();
+    const Vector<Dim>& xi = xs[static_cast<std::size_t>(cells_.slotOf()[i])];
+    typename CellList<Dim>::Ranges ranges;
+    const int m = cells_.neighbourRanges(i, ranges);
+    std::size_t count = 0;
+    for (int r = 0; r < m; ++r) {
+        for (std::size_t k = ranges[r].begin; k < ranges[r].end; ++k) {
+            count += squaredDistance<Dim>(xs[k], xi) < radius2;
+        }
+    }
+    // i itself was counted (d2 = 0 < radius2).
+    return count - 1;
+}
+
+template <int Dim>
+void NeighbourSearch<Dim>::fillRow(std::size_t i, double radius2, NeighbourList& list) {
+    const auto xs = cells_.sortedPositions();
+    const auto order = cells_.order();
+    const auto self = static_cast<std::size_t>(cells_.slotOf()[i]);
+    const Vector<Dim>& xi = xs[self];
+    typename CellList<Dim>::Ranges ranges;
+    const int m = cells_.neighbourRanges(i, ranges);
+    const std::size_t begin = list.offsets[i];
+    const std::size_t length = list.offsets[i + 1] - begin;
+    Index* ids = list.neighbours.data() + begin;
+    double* dist = list.distances.data() + begin; // d2 here, square roots taken in build()
+    // Branch-free compaction: each candidate is written at the cursor, which advances only for
+    // accepted ones (the accept pattern is random, a branch on it would mispredict often). The
+    // guard keeps the writes inside the row; it only turns false once the row is complete.
+    std::size_t accepted = 0;
+    for (int r = 0; r < m; ++r) {
+        for (std::size_t k = ranges[r].begin; k < ranges[r].end; ++k) {
+            const double d2 = squaredDistance<Dim>(xs[k], xi);
+            if (accepted < length) {
+                ids[accepted] = order[k];
+                dist[accepted] = d2;
+            }
+            accepted += static_cast<std::size_t>((d2 < radius2) & (k != self));
+        }
+    }
+    if (accepted != length) {
+        // Only possible if the two passes round d2 differently (e.g. FMA contraction in one
+        // loop only): fail loudly rather than leave a corrupt row.
+        throw Error(fmt::format("neighbour search: internal error, particle {} has {} neighbours "
+                                "in the fill pass against {} counted; build without "
+                                "-ffast-math/-ffp-contract=fast",
+                                i, accepted, length));
+    }
+    sortRow(ids, dist, length, sortScratch_);
+}
+
+template <int Dim>
+void NeighbourSearch<Dim>::build(std::span<const Vector<Dim>> x, NeighbourList& list) {
+    cells_.bin(x);
+    if (!cells_.isDense() && !warnedSparse_) {
+        warnedSparse_ = true;
+        double gridCells = 1.0;
+        for (int d = 0; d < Dim; ++d) {
+            gridCells *= cells_.axisCells()[d];
+        }
+        Log::warning("neighbour search: {} particles spread over a grid of {:.3g} cells; using a "
+                     "sparse cell grid (exact, slower). A particle may have left the domain.",
+                     x.size(), gridCells);
+    }
+
+    const std::size_t n = x.size();
+    const double radius2 = radius_ * radius_;
+    list.radius = radius_;
+    list.offsets.resize(n + 1);
+    list.offsets[0] = 0;
+
+    // Count pass: independent per particle (parallelisable).
+    for (std::size_t i = 0; i < n; ++i) {
+        list.offsets[i + 1] = countRow(i, radius2);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        list.offsets[i + 1] += list.offsets[i];
+    }
+
+    const std::size_t pairs = list.offsets[n];
+    if (pairs > list.neighbours.capacity()) {
+        list.neighbours.reserve(pairs + pairs / 16);
+        list.distances.reserve(pairs + pairs / 16);
+    }
+    list.neighbours.resize(pairs);
+    list.distances.resize(pairs);
+
+    // Fill pass: rows are disjoint, independent per particle (parallelisable, scratch per thread).
+    for (std::size_t i = 0; i < n; ++i) {
+        fillRow(i, radius2, list);
+    }
+    // The fill pass stored d2; one packed square root over all pairs (Eigen's is vectorised,
+    // std::sqrt in a loop is not because of errno; both are correctly rounded, so identical).
+    auto distances =
+        Eigen::Map<Eigen::ArrayXd>(list.distances.data(), static_cast<Eigen::Index>(pairs));
+    distances = distances.sqrt();
+}
+
+template <int Dim>
+std::vector<Index> NeighbourSearch<Dim>::cellOrder(std::span<const Vector<Dim>> x) {
+    cells_.bin(x);
+    const auto order = cells_.order();
+    return {order.begin(), order.end()};
+}
+
+template class NeighbourSearch<2>;
+template class NeighbourSearch<3>;
+
+} // namespace mps

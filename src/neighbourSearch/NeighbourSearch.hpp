@@ -1,0 +1,57 @@
+#pragma once
+
+#include "core/Types.hpp"
+#include "neighbourSearch/CellList.hpp"
+#include "neighbourSearch/NeighbourList.hpp"
+
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace mps {
+
+//- Fixed-radius neighbour search: a cell list (cells of the search radius) and CSR lists.
+//
+//  Inclusion rule: j != i is a neighbour of i iff d2 < radius*radius, where d2 is the sum over
+//  axes 0, 1(, 2) in that order of (x_j - x_i)_d^2 in double precision; the stored distance is
+//  sqrt(d2). That is r < radius (strict: every kernel is zero at r >= r_e, so pairs at exactly
+//  the radius contribute nothing and are left out). Coincident points (r = 0) are distinct
+//  particles and are neighbours of each other. The rule is symmetric to the last bit, so the
+//  lists are: j in row i iff i in row j, with the same distance. Rows are in increasing index.
+//
+//  Errors (mps::Error): a non-finite position; particles spread over more than 2^30 cells along
+//  an axis. Spread-out clouds below that limit switch to a sparse grid (see CellList) and stay
+//  exact; a warning is logged the first time.
+template <int Dim>
+class NeighbourSearch {
+public:
+    //- Cells are radius wide (times 1 + CellList::sizeMargin). maxCellsPerParticle bounds the
+    //  memory of the dense grid (see CellList).
+    explicit NeighbourSearch(double radius, double maxCellsPerParticle = 8.0);
+
+    double radius() const { return radius_; }
+
+    //- Cell list + CSR list for positions x. Fills `list` in place: its vectors keep their
+    //  capacity, so steps with an unchanged particle count do not reallocate (the pair storage
+    //  grows with 1/16 slack when needed).
+    void build(std::span<const Vector<Dim>> x, NeighbourList& list);
+
+    //- The permutation that sorts the points by cell (cells in lexicographic order, axis 0
+    //  fastest; stable within a cell), for ParticleSet::reorder (new[i] = old[order[i]]).
+    //  Computed from x (a binning pass, no neighbour lists).
+    std::vector<Index> cellOrder(std::span<const Vector<Dim>> x);
+
+    //- The cell list of the last build() or cellOrder() (for diagnostics and tests).
+    const CellList<Dim>& cells() const { return cells_; }
+
+private:
+    std::size_t countRow(std::size_t i, double radius2) const;
+    void fillRow(std::size_t i, double radius2, NeighbourList& list);
+
+    double radius_;
+    CellList<Dim> cells_;
+    bool warnedSparse_ = false;
+    std::vector<std::pair<Index, double>> sortScratch_; // long unsorted rows; per thread later
+};
+
+} // namespace mps
