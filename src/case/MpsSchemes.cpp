@@ -11,7 +11,8 @@ double EffectiveRadii::largest() const {
     return std::max({numberDensity, gradient, laplacian});
 }
 
-MpsSchemes MpsSchemes::read(const Dictionary& dict) {
+template <int Dim>
+MpsSchemes<Dim> MpsSchemes<Dim>::read(const Dictionary& dict) {
     MpsSchemes s;
     s.particleSpacing = dict.get("particleSpacing", Range::positive());
     s.kernel = Kernel::New(dict);
@@ -24,16 +25,20 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict) {
     s.radiiInSpacings.gradient = radii.getOrDefault("gradient", 2.1, radius);
     s.radiiInSpacings.laplacian = radii.getOrDefault("laplacian", 3.1, radius);
 
-    // Pressure gradient (eqs 6-7). The scheme names are the same in 2D and 3D; the solver
-    // builds the scheme of its dimension from the name.
-    s.gradientScheme = dict.selectOrDefault<GradientScheme<2>::Registry>("gradient", "CMPS").name;
+    // Pressure gradient (eqs 6-7).
+    s.gradient =
+        dict.selectOrDefault<typename GradientScheme<Dim>::Registry>("gradient", "CMPS").factory();
 
     dict.checkUnknownKeys();
     return s;
 }
 
-MpsSchemes MpsSchemes::read(const std::filesystem::path& caseDir) {
+template <int Dim>
+MpsSchemes<Dim> MpsSchemes<Dim>::read(const std::filesystem::path& caseDir) {
     return read(Dictionary::fromFile(caseDir / "system/mpsSchemes.yaml", "system/mpsSchemes.yaml"));
 }
+
+template struct MpsSchemes<2>;
+template struct MpsSchemes<3>;
 
 } // namespace mps

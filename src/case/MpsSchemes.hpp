@@ -1,6 +1,7 @@
 #pragma once
 
 #include "kernels/Kernel.hpp"
+#include "operators/Gradient.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -20,12 +21,13 @@ struct EffectiveRadii {
 
 //- system/mpsSchemes.yaml: kernel, particle spacing, effective radii and discretisation choices.
 //  Read whole by every application that needs any of it (generator, solver, post-processor), so
-//  the unknown-key check always sees every key.
+//  the unknown-key check always sees every key; every model it names is built here.
+template <int Dim>
 struct MpsSchemes {
     double particleSpacing = 0.0; // l0 [m]
     std::unique_ptr<Kernel> kernel;
     EffectiveRadii radiiInSpacings;
-    std::string gradientScheme; // name in the gradient-scheme registry
+    std::unique_ptr<GradientScheme<Dim>> gradient; // pressure gradient (eqs 6-7)
 
     //- Effective radii in metres.
     double reNumberDensity() const { return radiiInSpacings.numberDensity * particleSpacing; }

@@ -10,7 +10,7 @@
 namespace mps {
 
 template <int Dim>
-void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes& schemes) {
+void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes<Dim>& schemes) {
     const double re = schemes.reNumberDensity();
     NeighbourList list;
     NeighbourSearch<Dim>(re).build(set.positions(), list);
@@ -19,7 +19,7 @@ void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes& schemes) {
 
 template <int Dim>
 WallCompleteness checkWallCompleteness(const ParticleGenerator<Dim>& generator,
-                                       const MpsSchemes& schemes, double beta) {
+                                       const MpsSchemes<Dim>& schemes, double beta) {
     auto full = generator.filledTank();
     fillNumberDensity(full, schemes);
     const double re = schemes.reNumberDensity();
@@ -41,11 +41,11 @@ WallCompleteness checkWallCompleteness(const ParticleGenerator<Dim>& generator,
     return report;
 }
 
-template void fillNumberDensity<2>(ParticleSet<2>&, const MpsSchemes&);
-template void fillNumberDensity<3>(ParticleSet<3>&, const MpsSchemes&);
-template WallCompleteness checkWallCompleteness<2>(const ParticleGenerator<2>&, const MpsSchemes&,
-                                                   double);
-template WallCompleteness checkWallCompleteness<3>(const ParticleGenerator<3>&, const MpsSchemes&,
-                                                   double);
+template void fillNumberDensity<2>(ParticleSet<2>&, const MpsSchemes<2>&);
+template void fillNumberDensity<3>(ParticleSet<3>&, const MpsSchemes<3>&);
+template WallCompleteness checkWallCompleteness<2>(const ParticleGenerator<2>&,
+                                                   const MpsSchemes<2>&, double);
+template WallCompleteness checkWallCompleteness<3>(const ParticleGenerator<3>&,
+                                                   const MpsSchemes<3>&, double);
 
 } // namespace mps

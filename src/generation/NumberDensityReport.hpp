@@ -8,7 +8,7 @@ namespace mps {
 
 //- Fills set.numberDensity() with eq (3) at radius re_n, so the written initial state shows n.
 template <int Dim>
-void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes& schemes);
+void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes<Dim>& schemes);
 
 //- Are the wall and dummy layers deep enough? With the tank full of fluid, every wall particle
 //  should see a complete neighbourhood (n/n0 = 1), or the solver would flag it as free surface.
@@ -21,6 +21,6 @@ struct WallCompleteness {
 //- Wall particles within re_n of the open top (nothing above them, by design) are left out.
 template <int Dim>
 WallCompleteness checkWallCompleteness(const ParticleGenerator<Dim>& generator,
-                                       const MpsSchemes& schemes, double beta);
+                                       const MpsSchemes<Dim>& schemes, double beta);
 
 } // namespace mps

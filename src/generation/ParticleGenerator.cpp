@@ -33,7 +33,7 @@ int ParticleGenerator<Dim>::requiredDummyLayers(double largestRadiusInSpacings) 
 }
 
 template <int Dim>
-ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchemes& schemes,
+ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchemes<Dim>& schemes,
                                           const TransportProperties<Dim>& transport)
     : spacing_(schemes.particleSpacing), transport_(transport) {
     // ---- tank ----

@@ -39,7 +39,7 @@ public:
         InitialPressure pressure = InitialPressure::hydrostatic;
     };
 
-    ParticleGenerator(const Dictionary& dict, const MpsSchemes& schemes,
+    ParticleGenerator(const Dictionary& dict, const MpsSchemes<Dim>& schemes,
                       const TransportProperties<Dim>& transport);
 
     //- The particles, fluid first, then walls and dummies. Throws Error on overlapping blocks

@@ -26,7 +26,7 @@ generate(const std::string& generatorText, double spacing = 0.1,
     const auto schemesDict = Dictionary::fromString(
         fmt::format("particleSpacing: {}\nkernel: KF5\neffectiveRadius: {}\n", spacing, radii),
         "system/mpsSchemes.yaml");
-    const auto schemes = MpsSchemes::read(schemesDict);
+    const auto schemes = MpsSchemes<2>::read(schemesDict);
     const auto transport = TransportProperties<2>::read(
         Dictionary::fromString("rho: 1000\ng: [0, -10]\n", "constant/transportProperties.yaml"));
     const auto dict = Dictionary::fromString(generatorText, "system/generateParticlesDict.yaml");
@@ -177,7 +177,7 @@ TEST(ParticleGenerator, AutoDummyLayersCompleteEveryWallNeighbourhoodForEveryKer
         Dictionary::fromString("{}", "constant/transportProperties.yaml"));
     for (const std::string kernel : {"KF1", "KF2", "KF3", "KF4", "KF5", "KF6"}) {
         for (const std::string dummy : {"auto", "0"}) {
-            const auto schemes = MpsSchemes::read(Dictionary::fromString(
+            const auto schemes = MpsSchemes<2>::read(Dictionary::fromString(
                 fmt::format("particleSpacing: 0.1\nkernel: {}\n", kernel), "s.yaml"));
             const auto dict = Dictionary::fromString(
                 fmt::format("tank: {{min: [0, 0], max: [1, 1], dummyLayers: {}}}\n"

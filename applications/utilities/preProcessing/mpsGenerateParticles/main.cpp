@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
         // Read and check every dictionary before anything is written.
         const auto schemesDict =
             mps::Dictionary::fromFile(caseDir / "system/mpsSchemes.yaml", "system/mpsSchemes.yaml");
-        const auto schemes = mps::MpsSchemes::read(schemesDict);
+        const auto schemes = mps::MpsSchemes<dim>::read(schemesDict);
         const auto transportDict = mps::Dictionary::fromFile(
             caseDir / "constant/transportProperties.yaml", "constant/transportProperties.yaml");
         const auto transport = mps::TransportProperties<dim>::read(transportDict);
