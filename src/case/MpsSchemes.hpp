@@ -2,6 +2,7 @@
 
 #include "kernels/Kernel.hpp"
 #include "operators/Gradient.hpp"
+#include "solver/Collision.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -28,6 +29,7 @@ struct MpsSchemes {
     std::unique_ptr<Kernel> kernel;
     EffectiveRadii radiiInSpacings;
     std::unique_ptr<GradientScheme<Dim>> gradient; // pressure gradient (eqs 6-7)
+    CollisionSettings collision;
 
     //- Effective radii in metres.
     double reNumberDensity() const { return radiiInSpacings.numberDensity * particleSpacing; }

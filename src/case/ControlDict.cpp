@@ -1,0 +1,41 @@
+#include "case/ControlDict.hpp"
+
+#include <array>
+#include <fmt/core.h>
+
+namespace mps {
+
+ControlDict ControlDict::read(const Dictionary& dict) {
+    ControlDict c;
+    const std::array<std::string, 2> starts{"startTime", "latestTime"};
+    c.startFrom = dict.getChoiceOrDefault("startFrom", starts, "startTime") == "latestTime"
+                      ? StartFrom::latestTime
+                      : StartFrom::startTime;
+    c.startTime = dict.getOrDefault("startTime", 0.0, Range::nonNegative());
+    c.endTime = dict.get("endTime", Range::nonNegative());
+    if (!(c.endTime > c.startTime)) {
+        dict.fail("endTime", fmt::format("endTime {} must be after startTime {}", c.endTime,
+                                         c.startTime));
+    }
+    c.deltaT = dict.get("deltaT", Range::positive());
+    c.adjustTimeStep = dict.getOrDefault("adjustTimeStep", true);
+    c.maxCo = dict.getOrDefault("maxCo", 0.2, Range{0.0, 1.0, true, false});
+    c.maxDiffusionNumber = dict.getOrDefault("maxDiffusionNumber", 0.5, Range{0.0, 1.0, true, false});
+    c.maxDeltaT = dict.getOrDefault("maxDeltaT", 0.0, Range::nonNegative());
+    c.minDeltaT = dict.getOrDefault("minDeltaT", 1e-9, Range::positive());
+    c.maxDeltaTGrowth = dict.getOrDefault("maxDeltaTGrowth", 1.2, Range::atLeast(1.0));
+    c.writeInterval = dict.get("writeInterval", Range::positive());
+    c.writePrecision = dict.getIntOrDefault("writePrecision", 6, Range::closed(1, 17));
+    c.logInterval = dict.getIntOrDefault("logInterval", 10, Range::atLeast(1));
+
+    const Dictionary blowUp = dict.subDictOrEmpty("blowUp");
+    if (blowUp.found("maxVelocity")) {
+        c.blowUp.maxVelocity = blowUp.get("maxVelocity", Range::positive());
+    }
+    c.blowUp.maxNumberDensityRatio =
+        blowUp.getOrDefault("maxNumberDensityRatio", 3.0, Range::above(1.0));
+    c.blowUp.domainMargin = blowUp.getOrDefault("domainMargin", 0.5, Range::nonNegative());
+    return c;
+}
+
+} // namespace mps

@@ -1,0 +1,60 @@
+#include "momentumTransport/MomentumTransportModel.hpp"
+
+#include "operators/Laplacian.hpp"
+
+#include <vector>
+
+namespace mps {
+
+namespace {
+
+//- Constant kinematic viscosity nu (the seed's "constant viscosity" column): acc = nu <lap u>.
+//  nu is the fluid's (constant/transportProperties.yaml) unless `nu` is given here, which lets a
+//  case use a larger, constant eddy-like viscosity without touching the fluid properties.
+template <int Dim>
+class ConstantViscosityModel final : public MomentumTransportModel<Dim> {
+public:
+    ConstantViscosityModel(const Dictionary& dict, const MomentumTransportContext<Dim>& ctx)
+        : ctx_(ctx), nu_(dict.getOrDefault("nu", ctx.transport.nu, Range::nonNegative())) {}
+
+    std::string name() const override { return "constant"; }
+    bool viscous() const override { return nu_ > 0.0; }
+
+    void addViscousAcceleration(const ParticleSet<Dim>& set, const NeighbourList& list,
+                                std::span<Vector<Dim>> acc) const override {
+        lap_.resize(set.size());
+        const auto& schemes = ctx_.schemes;
+        // eq (22): nu <lap u>_i with the Laplacian of eq (8); walls and dummies carry their
+        // velocity (zero for fixed walls), which imposes no slip.
+        laplacian<Dim>(list, *schemes.kernel, schemes.reLaplacian(), ctx_.laplacianReference,
+                       set.velocities(), lap_);
+        const auto& kinds = set.kinds();
+        for (std::size_t i = 0; i < set.size(); ++i) {
+            if (kinds[i] == ParticleKind::fluid) {
+                acc[i] += nu_ * lap_[i];
+            }
+        }
+    }
+
+    double maxViscosity(const ParticleSet<Dim>&) const override { return nu_; }
+
+private:
+    MomentumTransportContext<Dim> ctx_;
+    double nu_;
+    mutable std::vector<Vector<Dim>> lap_; // work array, kept between steps
+};
+
+template <int Dim>
+std::unique_ptr<MomentumTransportModel<Dim>>
+makeConstant(const Dictionary& dict, const MomentumTransportContext<Dim>& ctx) {
+    return std::make_unique<ConstantViscosityModel<Dim>>(dict, ctx);
+}
+
+RegisterModel<MomentumTransportModel<2>::Registry> constant2{
+    {"constant", {"laminar"}, "constant kinematic viscosity, eq (22)", makeConstant<2>}};
+RegisterModel<MomentumTransportModel<3>::Registry> constant3{
+    {"constant", {"laminar"}, "constant kinematic viscosity, eq (22)", makeConstant<3>}};
+
+} // namespace
+
+} // namespace mps

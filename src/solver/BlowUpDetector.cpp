@@ -1,0 +1,83 @@
+#include "solver/BlowUpDetector.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <limits>
+
+namespace mps {
+
+namespace {
+template <int Dim>
+std::string at(const Vector<Dim>& x) {
+    std::string s = "(";
+    for (int d = 0; d < Dim; ++d) {
+        s += fmt::format("{}{:.4g}", d ? ", " : "", x[d]);
+    }
+    return s + ")";
+}
+} // namespace
+
+template <int Dim>
+BlowUpDetector<Dim>::BlowUpDetector(const ControlDict::BlowUp& settings,
+                                    const ParticleSet<Dim>& initial, double g, double n0)
+    : lower_(Vector<Dim>::Constant(std::numeric_limits<double>::infinity())),
+      upper_(Vector<Dim>::Constant(-std::numeric_limits<double>::infinity())),
+      maxDensity_(settings.maxNumberDensityRatio * n0) {
+    double fluidLow = std::numeric_limits<double>::infinity();
+    double fluidHigh = -fluidLow;
+    for (std::size_t i = 0; i < initial.size(); ++i) {
+        const auto& x = initial.positions()[i];
+        lower_ = lower_.cwiseMin(x);
+        upper_ = upper_.cwiseMax(x);
+        if (initial.kinds()[i] == ParticleKind::fluid) {
+            fluidLow = std::min(fluidLow, x[Dim - 1]);
+            fluidHigh = std::max(fluidHigh, x[Dim - 1]);
+        }
+    }
+    const Vector<Dim> margin = settings.domainMargin * (upper_ - lower_);
+    lower_ -= margin;
+    upper_ += margin;
+    const double height = std::max(fluidHigh - fluidLow, 0.0);
+    maxVelocity_ = settings.maxVelocity ? *settings.maxVelocity
+                                        : 10.0 * std::sqrt(2.0 * g * std::max(height, 1e-3));
+}
+
+template <int Dim>
+std::optional<std::string> BlowUpDetector<Dim>::check(const ParticleSet<Dim>& set) const {
+    const auto& x = set.positions();
+    const auto& u = set.velocities();
+    const auto& p = set.pressure();
+    const auto& n = set.numberDensity();
+    const double u2max = maxVelocity_ * maxVelocity_;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (!x[i].allFinite() || !u[i].allFinite() || !std::isfinite(p[i])) {
+            return fmt::format("particle {} ({}) has a non-finite position, velocity or pressure",
+                               i, name(set.kinds()[i]));
+        }
+        if (set.kinds()[i] != ParticleKind::fluid) {
+            continue;
+        }
+        if (u[i].squaredNorm() > u2max) {
+            return fmt::format("fluid particle {} at {} has speed {:.4g} m/s, above the limit "
+                               "{:.4g} m/s (controlDict blowUp.maxVelocity)",
+                               i, at<Dim>(x[i]), u[i].norm(), maxVelocity_);
+        }
+        if ((x[i].array() < lower_.array()).any() || (x[i].array() > upper_.array()).any()) {
+            return fmt::format("fluid particle {} left the domain box {} - {} at {}", i,
+                               at<Dim>(lower_), at<Dim>(upper_), at<Dim>(x[i]));
+        }
+        if (n[i] > maxDensity_) {
+            return fmt::format("fluid particle {} at {} has number density {:.4g}, above {:.4g} "
+                               "(controlDict blowUp.maxNumberDensityRatio x n0): particles "
+                               "collapsed onto each other",
+                               i, at<Dim>(x[i]), n[i], maxDensity_);
+        }
+    }
+    return std::nullopt;
+}
+
+template class BlowUpDetector<2>;
+template class BlowUpDetector<3>;
+
+} // namespace mps

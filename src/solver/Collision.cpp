@@ -1,0 +1,65 @@
+#include "solver/Collision.hpp"
+
+namespace mps {
+
+CollisionSettings CollisionSettings::read(const Dictionary& schemes) {
+    CollisionSettings c;
+    const Dictionary dict = schemes.subDictOrEmpty("collision");
+    c.enabled = dict.getOrDefault("enabled", false);
+    c.distance = dict.getOrDefault("distance", 0.5, Range{0.0, 1.0, true, false});
+    c.restitution = dict.getOrDefault("restitution", 0.2, Range::closed(0.0, 1.0));
+    return c;
+}
+
+template <int Dim>
+Collision<Dim>::Collision(const CollisionSettings& settings, double spacing)
+    : settings_(settings), distance_(settings.distance * spacing) {}
+
+template <int Dim>
+std::size_t Collision<Dim>::apply(ParticleSet<Dim>& set, const NeighbourList& list, double dt) {
+    if (!settings_.enabled) {
+        return 0;
+    }
+    const auto& x = set.positions();
+    auto& u = set.velocities();
+    const auto& kinds = set.kinds();
+    du_.assign(set.size(), Vector<Dim>::Zero());
+    const double d2 = distance_ * distance_;
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (kinds[i] != ParticleKind::fluid) {
+            continue;
+        }
+        for (Index j : list.of(i)) {
+            const auto jj = static_cast<std::size_t>(j);
+            if (kinds[jj] == ParticleKind::dummy) {
+                continue;
+            }
+            const Vector<Dim> rij = x[jj] - x[i];
+            const double r2 = rij.squaredNorm();
+            if (r2 >= d2 || r2 == 0.0) {
+                continue;
+            }
+            const Vector<Dim> e = rij / std::sqrt(r2);
+            const double approach = (u[i] - u[jj]).dot(e);
+            if (approach <= 0.0) {
+                continue; // separating pairs are left alone
+            }
+            // Lee et al. 2011: impulse (1 + e) m_i m_j/(m_i + m_j) (u_i - u_j).e_ij per unit m_i.
+            const double share = kinds[jj] == ParticleKind::fluid ? 0.5 : 1.0;
+            du_[i] -= share * (1.0 + settings_.restitution) * approach * e;
+            ++pairs;
+        }
+    }
+    auto& xs = set.positions();
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        u[i] += du_[i];
+        xs[i] += dt * du_[i];
+    }
+    return pairs;
+}
+
+template class Collision<2>;
+template class Collision<3>;
+
+} // namespace mps
