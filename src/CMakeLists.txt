@@ -9,3 +9,11 @@ if(OpenMP_CXX_FOUND)
     target_link_libraries(mps PUBLIC OpenMP::OpenMP_CXX)
 endif()
 vtk_module_autoinit(TARGETS mps MODULES ${VTK_LIBRARIES})
+
+# CHOLMOD (SuiteSparse) for the direct pressure solver (linearSolvers/CholmodSolver.cpp, through
+# Eigen's CholmodSupport). Debian's libsuitesparse-dev ships no CMake package, so find it by hand.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+target_include_directories(mps PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(mps PRIVATE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})

@@ -14,13 +14,14 @@ ControlDict ControlDict::read(const Dictionary& dict) {
     c.startTime = dict.getOrDefault("startTime", 0.0, Range::nonNegative());
     c.endTime = dict.get("endTime", Range::nonNegative());
     if (!(c.endTime > c.startTime)) {
-        dict.fail("endTime", fmt::format("endTime {} must be after startTime {}", c.endTime,
-                                         c.startTime));
+        dict.fail("endTime",
+                  fmt::format("endTime {} must be after startTime {}", c.endTime, c.startTime));
     }
     c.deltaT = dict.get("deltaT", Range::positive());
     c.adjustTimeStep = dict.getOrDefault("adjustTimeStep", true);
     c.maxCo = dict.getOrDefault("maxCo", 0.2, Range{0.0, 1.0, true, false});
-    c.maxDiffusionNumber = dict.getOrDefault("maxDiffusionNumber", 0.5, Range{0.0, 1.0, true, false});
+    c.maxDiffusionNumber =
+        dict.getOrDefault("maxDiffusionNumber", 0.5, Range{0.0, 1.0, true, false});
     c.maxDeltaT = dict.getOrDefault("maxDeltaT", 0.0, Range::nonNegative());
     c.minDeltaT = dict.getOrDefault("minDeltaT", 1e-9, Range::positive());
     c.maxDeltaTGrowth = dict.getOrDefault("maxDeltaTGrowth", 1.2, Range::atLeast(1.0));

@@ -20,8 +20,12 @@ void StopSignal::install() {
     std::signal(SIGTERM, onSignal);
 }
 
-bool StopSignal::requested() { return received.load() != 0; }
+bool StopSignal::requested() {
+    return received.load() != 0;
+}
 
-int StopSignal::signal() { return received.load(); }
+int StopSignal::signal() {
+    return received.load();
+}
 
 } // namespace mps

@@ -1,5 +1,4 @@
 #include "momentumTransport/MomentumTransportModel.hpp"
-
 #include "operators/Laplacian.hpp"
 
 #include <vector>

@@ -1,8 +1,7 @@
 #include "solver/BlowUpDetector.hpp"
 
-#include <fmt/core.h>
-
 #include <cmath>
+#include <fmt/core.h>
 #include <limits>
 
 namespace mps {

@@ -9,10 +9,13 @@ TimeStepControl::TimeStepControl(const ControlDict& control, double spacing, dou
     : control_(control), spacing_(spacing), diffusionScale_(diffusionScale) {}
 
 double TimeStepControl::next(double previousDt, double maxSpeed, double maxViscosity) const {
+    return limit(previousDt * control_.maxDeltaTGrowth, maxSpeed, maxViscosity);
+}
+
+double TimeStepControl::limit(double dt, double maxSpeed, double maxViscosity) const {
     if (!control_.adjustTimeStep) {
         return control_.deltaT;
     }
-    double dt = previousDt * control_.maxDeltaTGrowth;
     if (maxSpeed > 0.0) {
         dt = std::min(dt, control_.maxCo * spacing_ / maxSpeed); // eq (32)
     }

@@ -12,8 +12,12 @@ public:
     //  stable (monotone) for dt <= diffusionScale / nu_max (max principle of eq 8's sum).
     TimeStepControl(const ControlDict& control, double spacing, double diffusionScale);
 
-    //- The limited step for the current maximum speed and viscosity, from the previous step.
+    //- The limited step for the current maximum speed and viscosity, from the previous step
+    //  (grown by at most maxDeltaTGrowth).
     double next(double previousDt, double maxSpeed, double maxViscosity) const;
+
+    //- dt capped by the Courant, diffusion and maxDeltaT limits (no growth cap): the first step.
+    double limit(double dt, double maxSpeed, double maxViscosity) const;
 
     //- Shorten dt so that the run lands on the next write time instead of stepping over it:
     //  when the remainder fits in one step it is taken whole, when it fits in two it is halved

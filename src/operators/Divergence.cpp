@@ -1,0 +1,51 @@
+#include "operators/Divergence.hpp"
+
+#include "core/Error.hpp"
+#include "operators/OperatorChecks.hpp"
+
+#include <fmt/core.h>
+
+namespace mps {
+
+template <int Dim>
+void divergence(std::span<const std::type_identity_t<Vector<Dim>>> x, const NeighbourList& list,
+                const Kernel& kernel, double re, double n0,
+                std::span<const std::type_identity_t<Vector<Dim>>> u,
+                std::span<const std::uint8_t> participates, std::span<double> div) {
+    const char* op = "divergence";
+    detail::requireRadius(op, list, re);
+    detail::requireFieldSize(op, "x", x.size(), list);
+    detail::requireFieldSize(op, "u", u.size(), list);
+    detail::requireFieldSize(op, "participates", participates.size(), list);
+    detail::requireFieldSize(op, "div", div.size(), list);
+    if (!(n0 > 0.0)) {
+        throw Error(fmt::format("{}: reference number density n0 = {} must be positive", op, n0));
+    }
+    const double factor = Dim / n0;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        double sum = 0.0;
+        if (participates[i]) {
+            const auto neighbours = list.of(i);
+            const auto distances = list.distancesOf(i);
+            for (std::size_t k = 0; k < neighbours.size(); ++k) {
+                const Index j = neighbours[k];
+                const double r = distances[k];
+                if (!participates[j] || !(r > 0.0) || r >= re) {
+                    continue;
+                }
+                // KO96: (u_j - u_i) . r_ij w / r^2
+                sum += (u[j] - u[i]).dot(x[j] - x[i]) * kernel.weight(r, re) / (r * r);
+            }
+        }
+        div[i] = factor * sum;
+    }
+}
+
+template void divergence<2>(std::span<const Vector<2>>, const NeighbourList&, const Kernel&, double,
+                            double, std::span<const Vector<2>>, std::span<const std::uint8_t>,
+                            std::span<double>);
+template void divergence<3>(std::span<const Vector<3>>, const NeighbourList&, const Kernel&, double,
+                            double, std::span<const Vector<3>>, std::span<const std::uint8_t>,
+                            std::span<double>);
+
+} // namespace mps

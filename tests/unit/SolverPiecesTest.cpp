@@ -1,0 +1,133 @@
+#include "case/ControlDict.hpp"
+#include "core/Dictionary.hpp"
+#include "core/Error.hpp"
+#include "solver/BlowUpDetector.hpp"
+#include "solver/Collision.hpp"
+#include "solver/TimeStepControl.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <limits>
+
+using namespace mps;
+
+namespace {
+
+ControlDict control(const std::string& extra = "") {
+    return ControlDict::read(Dictionary::fromString(
+        "endTime: 1\ndeltaT: 1e-3\nwriteInterval: 0.1\n" + extra, "system/controlDict.yaml"));
+}
+
+std::string errorOf(const std::string& text) {
+    try {
+        ControlDict::read(Dictionary::fromString(text, "system/controlDict.yaml"));
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+TEST(ControlDict, DefaultsAndErrors) {
+    const auto c = control();
+    EXPECT_EQ(c.startFrom, ControlDict::StartFrom::startTime);
+    EXPECT_DOUBLE_EQ(c.maxCo, 0.2);
+    EXPECT_TRUE(c.adjustTimeStep);
+    EXPECT_NE(errorOf("startTime: 2\nendTime: 1\ndeltaT: 1e-3\nwriteInterval: 0.1\n")
+                  .find("endTime 1 must be after startTime 2"),
+              std::string::npos);
+    EXPECT_NE(errorOf("endTime: 1\ndeltaT: 0\nwriteInterval: 0.1\n").find("key 'deltaT'"),
+              std::string::npos);
+    EXPECT_NE(errorOf("startFrom: earliest\nendTime: 1\ndeltaT: 1e-3\nwriteInterval: 0.1\n")
+                  .find("accepted values: startTime, latestTime"),
+              std::string::npos);
+}
+
+TEST(TimeStepControl, CourantDiffusionGrowthAndCap) {
+    const auto c = control("maxDeltaT: 0.01\n");
+    const TimeStepControl t(c, 0.01, 1e-4);
+    // Courant, eq (32): 0.2 * 0.01 / 2 = 1e-3.
+    EXPECT_DOUBLE_EQ(t.limit(1.0, 2.0, 0.0), 1e-3);
+    // Diffusion: 0.5 * 1e-4 / 1e-2 = 5e-3 binds before maxDeltaT.
+    EXPECT_DOUBLE_EQ(t.limit(1.0, 0.0, 1e-2), 5e-3);
+    EXPECT_DOUBLE_EQ(t.limit(1.0, 0.0, 0.0), 0.01);
+    // Growth by at most 1.2 per step.
+    EXPECT_DOUBLE_EQ(t.next(1e-4, 0.0, 0.0), 1.2e-4);
+    EXPECT_DOUBLE_EQ(t.courant(1e-3, 2.0), 0.2);
+    const auto fixed = control("adjustTimeStep: false\n");
+    EXPECT_DOUBLE_EQ(TimeStepControl(fixed, 0.01, 1e-4).next(0.5, 100.0, 1.0), 1e-3);
+}
+
+TEST(TimeStepControl, LandsOnTargetsWithoutSliverSteps) {
+    EXPECT_DOUBLE_EQ(TimeStepControl::landOn(0.0, 0.03, 0.1), 0.03);
+    // Remainder 0.05 < 2 dt: two equal halves (0.025) instead of 0.03 and a 0.02 sliver.
+    EXPECT_DOUBLE_EQ(TimeStepControl::landOn(0.05, 0.03, 0.1), 0.025);
+    // Remainder within one step: taken whole.
+    EXPECT_DOUBLE_EQ(TimeStepControl::landOn(0.08, 0.03, 0.1), 0.1 - 0.08);
+}
+
+TEST(BlowUpDetector, FindsEachKindOfFailure) {
+    ParticleSet<2> set;
+    set.add(ParticleKind::wall, {0.0, 0.0});
+    set.add(ParticleKind::fluid, {0.5, 0.5});
+    set.add(ParticleKind::fluid, {1.0, 1.0});
+    for (auto& n : set.numberDensity()) {
+        n = 1.0;
+    }
+    ControlDict::BlowUp settings;
+    const BlowUpDetector<2> detector(settings, set, 10.0, 1.0);
+    // Default speed limit 10 sqrt(2 g H), H = 0.5.
+    EXPECT_DOUBLE_EQ(detector.maxVelocity(), 10.0 * std::sqrt(2.0 * 10.0 * 0.5));
+    EXPECT_FALSE(detector.check(set).has_value());
+
+    auto bad = set;
+    bad.velocities()[1] = {100.0, 0.0};
+    EXPECT_NE(detector.check(bad)->find("speed"), std::string::npos);
+    bad = set;
+    bad.pressure()[0] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_NE(detector.check(bad)->find("non-finite"), std::string::npos);
+    bad = set;
+    bad.positions()[2] = {1.6, 1.0}; // box [0,1] widened by 0.5 -> [-0.5, 1.5]
+    EXPECT_NE(detector.check(bad)->find("left the domain"), std::string::npos);
+    bad = set;
+    bad.numberDensity()[1] = 3.5;
+    EXPECT_NE(detector.check(bad)->find("collapsed"), std::string::npos);
+}
+
+TEST(Collision, ConservesMomentumBetweenFluidParticlesAndReflectsOffWalls) {
+    NeighbourList list;
+    list.radius = 1.0;
+    list.offsets = {0, 1, 2};
+    list.neighbours = {1, 0};
+    list.distances = {0.3, 0.3};
+    CollisionSettings settings;
+    settings.enabled = true;
+    Collision<2> collision(settings, 1.0);
+
+    ParticleSet<2> pair;
+    pair.add(ParticleKind::fluid, {0.0, 0.0}, {1.0, 0.5});
+    pair.add(ParticleKind::fluid, {0.3, 0.0}, {-1.0, 0.0});
+    const Vector<2> before = pair.velocities()[0] + pair.velocities()[1];
+    EXPECT_EQ(collision.apply(pair, list, 0.01), 2u);
+    const Vector<2> after = pair.velocities()[0] + pair.velocities()[1];
+    EXPECT_NEAR((after - before).norm(), 0.0, 1e-15);
+    // Normal approach speed 2 becomes separation speed e * 2 = 0.4; tangential part untouched.
+    EXPECT_NEAR(pair.velocities()[1].x() - pair.velocities()[0].x(), 0.4, 1e-12);
+    EXPECT_DOUBLE_EQ(pair.velocities()[0].y(), 0.5);
+
+    ParticleSet<2> wall;
+    wall.add(ParticleKind::fluid, {0.0, 0.0}, {1.0, 0.0});
+    wall.add(ParticleKind::wall, {0.3, 0.0});
+    collision.apply(wall, list, 0.01);
+    EXPECT_NEAR(wall.velocities()[0].x(), -0.2, 1e-12); // bounces with restitution 0.2
+    EXPECT_EQ(wall.velocities()[1], Vector<2>::Zero());
+
+    // Separating pairs and disabled collision are left alone.
+    ParticleSet<2> apart;
+    apart.add(ParticleKind::fluid, {0.0, 0.0}, {-1.0, 0.0});
+    apart.add(ParticleKind::fluid, {0.3, 0.0}, {1.0, 0.0});
+    EXPECT_EQ(collision.apply(apart, list, 0.01), 0u);
+    Collision<2> off(CollisionSettings{}, 1.0);
+    EXPECT_EQ(off.apply(pair, list, 0.01), 0u);
+}
