@@ -16,3 +16,7 @@ endforeach()
 add_test(NAME tutorial.damBreak.generate
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTutorialGenerate
             $<TARGET_FILE:mpsGenerateParticles> ${PROJECT_SOURCE_DIR}/tutorials/damBreak)
+
+# The dam-break validation script: exact errors of synthetic surge fronts, and a PNG plot.
+add_test(NAME tutorial.damBreak.compareFront
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkCompareFront ${PROJECT_SOURCE_DIR}/tutorials/damBreak)

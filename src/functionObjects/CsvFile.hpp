@@ -1,0 +1,69 @@
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+//- One column of a function object's table: a bare name (a valid pandas/gnuplot column name)
+//  and its unit ("s", "m", "Pa", "-" for counts and ratios).
+struct CsvColumn {
+    std::string name;
+    std::string unit;
+};
+
+//- The output table of a function object (docs/functionObjects.md, "Output"):
+//
+//      # <comment line> ...              any number of '#' lines (what, definitions, probes)
+//      # time [s], front [m], height [m] the columns with their units
+//      time,front,height                 header row of bare names
+//      0,0.146,0.292                     rows: shortest round-trip numbers, "nan" when undefined
+//
+//  Nothing touches the disk until the first row: a dry run or a run that stops before its first
+//  step writes nothing. The first row creates the directories and replaces a file left by an
+//  earlier run (header written at once, so an unwritable directory fails at the first step and
+//  not at the end). Rows are buffered and appended by flush() and by the destructor.
+class CsvFile {
+public:
+    CsvFile(std::filesystem::path file, std::vector<std::string> comments,
+            std::vector<CsvColumn> columns);
+    //- Flushes; a failure is logged as a warning (destructors must not throw).
+    ~CsvFile();
+
+    CsvFile(const CsvFile&) = delete;
+    CsvFile& operator=(const CsvFile&) = delete;
+
+    //- Buffer one row; throws mps::Error if the value count differs from the column count or the
+    //  file cannot be created (first row only).
+    void addRow(std::span<const double> values);
+
+    //- Append the buffered rows; throws mps::Error if the file cannot be written.
+    void flush();
+
+    const std::filesystem::path& path() const { return file_; }
+    const std::vector<CsvColumn>& columns() const { return columns_; }
+
+    //- postProcessing/<name>/<timeName(startTime)>/<name>.csv under caseDir (OpenFOAM layout).
+    static std::filesystem::path postProcessingPath(const std::filesystem::path& caseDir,
+                                                    double startTime, const std::string& name);
+
+    //- Shortest text that reads back to the same double ("0.1", "1e-05", "3"); "nan", "inf",
+    //  "-inf" for non-finite values (read by pandas and gnuplot as missing/infinite).
+    static std::string formatNumber(double value);
+
+    //- Is `name` usable as a column, folder or file name: [A-Za-z0-9_-]+?
+    static bool isPlainName(const std::string& name);
+
+private:
+    void start();
+
+    std::filesystem::path file_;
+    std::vector<std::string> comments_;
+    std::vector<CsvColumn> columns_;
+    std::string pending_; // rows not yet on disk
+    bool started_ = false;
+};
+
+} // namespace mps

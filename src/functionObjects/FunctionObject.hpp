@@ -1,0 +1,56 @@
+#pragma once
+
+#include "core/Dictionary.hpp"
+#include "core/Registry.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+//- What a function object may know about the run besides the particles.
+struct FunctionObjectContext {
+    std::filesystem::path caseDir;
+    double startTime = 0.0;       // time the run (or restart) started: output goes to
+                                  // postProcessing/<name>/<timeName(startTime)>/
+    double particleSpacing = 0.0; // l0 [m]
+    double rho = 1000.0;
+    double gravity = 9.81; // |g|
+};
+
+//- A measurement taken while the solver runs (and, later, after the fact by mpsPostProcess),
+//  listed in system/functions.yaml. Family "function object".
+template <int Dim>
+class FunctionObject {
+public:
+    static constexpr const char* familyName = "function object";
+    //- Factory arguments: the entry's name (its key in functions.yaml), its dictionary, context.
+    using Registry = mps::Registry<FunctionObject<Dim>, const std::string&, const Dictionary&,
+                                   const FunctionObjectContext&>;
+
+    virtual ~FunctionObject() = default;
+
+    //- Called after every completed step (and once at the start time) with the particles at
+    //  `time`. The solver provides per-particle flags in optional fields (e.g. "freeSurface").
+    virtual void execute(const ParticleSet<Dim>& set, double time) = 0;
+
+    //- Flush buffered output to disk (called at write times and at the end of a run).
+    virtual void flush() = 0;
+
+    //- Particle fields this object needs from the solver (e.g. {"freeSurface"}), so the solver
+    //  allocates them only when asked.
+    virtual std::vector<std::string> requiredFields() const { return {}; }
+
+    const std::string& name() const { return name_; }
+
+protected:
+    explicit FunctionObject(std::string name) : name_(std::move(name)) {}
+
+private:
+    std::string name_;
+};
+
+} // namespace mps

@@ -1,0 +1,94 @@
+#include "functionObjects/FunctionObjectList.hpp"
+
+#include "core/Log.hpp"
+#include "functionObjects/CsvFile.hpp"
+
+#include <algorithm>
+#include <fmt/core.h>
+
+namespace mps {
+
+template <int Dim>
+FunctionObjectList<Dim>::FunctionObjectList(const Dictionary& functionsDict,
+                                            const FunctionObjectContext& context) {
+    const Dictionary functions = functionsDict.subDictOrEmpty("functions");
+    for (const std::string& name : functions.keys()) {
+        // The name becomes a folder and a file name: keep it to characters safe everywhere
+        // (no '/' or '.', which would also break the dictionary's dotted key paths).
+        if (!CsvFile::isPlainName(name)) {
+            functions.fail(name, "a function object's name must be letters, digits, '_' or '-' "
+                                 "(it names the folder postProcessing/<name>/)");
+        }
+        if (!functions.isDict(name)) {
+            functions.fail(name, "expected a dictionary with at least 'type: <function object>'");
+        }
+        const Dictionary dict = functions.subDict(name);
+        const auto& model = dict.select<typename FunctionObject<Dim>::Registry>("type");
+        const bool enabled = dict.getOrDefault<bool>("enabled", true);
+        const int interval = dict.getIntOrDefault("executeInterval", 1, Range::atLeast(1));
+        // Built even when disabled, so its keys are read and checked like the others.
+        auto object = model.factory(name, dict, context);
+        if (enabled) {
+            entries_.push_back({std::move(object), interval});
+        }
+    }
+}
+
+template <int Dim>
+FunctionObjectList<Dim> FunctionObjectList<Dim>::read(const FunctionObjectContext& context) {
+    const auto file = context.caseDir / "system/functions.yaml";
+    if (!std::filesystem::exists(file)) {
+        Log::info("system/functions.yaml: not found, no function objects");
+        return {};
+    }
+    const Dictionary dict = Dictionary::fromFile(file, "system/functions.yaml");
+    FunctionObjectList list(dict, context);
+    dict.checkUnknownKeys();
+    dict.logSettings();
+    return list;
+}
+
+template <int Dim>
+void FunctionObjectList<Dim>::execute(const ParticleSet<Dim>& set, double time, std::int64_t step) {
+    if (step < 0) {
+        throw Error(fmt::format("function objects: negative step {}", step));
+    }
+    for (auto& e : entries_) {
+        if (step % e.executeInterval == 0) {
+            e.object->execute(set, time);
+        }
+    }
+}
+
+template <int Dim>
+void FunctionObjectList<Dim>::flush() {
+    for (auto& e : entries_) {
+        e.object->flush();
+    }
+}
+
+template <int Dim>
+std::vector<std::string> FunctionObjectList<Dim>::requiredFields() const {
+    std::vector<std::string> fields;
+    for (const auto& e : entries_) {
+        const auto f = e.object->requiredFields();
+        fields.insert(fields.end(), f.begin(), f.end());
+    }
+    std::sort(fields.begin(), fields.end());
+    fields.erase(std::unique(fields.begin(), fields.end()), fields.end());
+    return fields;
+}
+
+template <int Dim>
+std::vector<std::string> FunctionObjectList<Dim>::names() const {
+    std::vector<std::string> out;
+    for (const auto& e : entries_) {
+        out.push_back(e.object->name());
+    }
+    return out;
+}
+
+template class FunctionObjectList<2>;
+template class FunctionObjectList<3>;
+
+} // namespace mps
