@@ -1,0 +1,176 @@
+#include "pressure/PressureEquation.hpp"
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "operators/ReferenceDensity.hpp"
+
+#include <algorithm>
+#include <array>
+#include <fmt/core.h>
+#include <string>
+
+namespace mps {
+
+namespace {
+
+const std::array<std::string, 2> dummyRules{"nearestWall", "hydrostatic"};
+
+template <int Dim>
+typename DummyPressure<Dim>::Rule readDummyRule(const Dictionary& dict) {
+    const std::string rule = dict.getChoiceOrDefault("dummyPressure", dummyRules, "nearestWall");
+    return rule == "hydrostatic" ? DummyPressure<Dim>::Rule::hydrostatic
+                                 : DummyPressure<Dim>::Rule::nearestWall;
+}
+
+template <int Dim>
+const Kernel& kernelOf(const MpsSchemes<Dim>& schemes) {
+    if (!schemes.kernel) {
+        throw Error("pressure equation: the schemes have no kernel");
+    }
+    return *schemes.kernel;
+}
+
+} // namespace
+
+template <int Dim>
+PressureEquation<Dim>::PressureEquation(const Dictionary& pressureDict,
+                                        const MpsSchemes<Dim>& schemes,
+                                        const TransportProperties<Dim>& transport,
+                                        const FreeSurfaceCriterion<Dim>& freeSurface,
+                                        std::unique_ptr<LinearSolver> solver)
+    : schemes_(schemes), freeSurface_(freeSurface), source_(PressureSource<Dim>::New(pressureDict)),
+      compressibility_(pressureDict.getOrDefault("compressibility", 0.0, Range::nonNegative())),
+      enclosedCompressibility_(
+          pressureDict.getOrDefault("enclosedCompressibility", 0.45e-9, Range::positive())),
+      clampNegative_(pressureDict.getOrDefault("clampNegative", false)),
+      dummy_(readDummyRule<Dim>(pressureDict), transport.rho, transport.g) {
+    solver_ = solver ? std::move(solver) : LinearSolver::New(pressureDict.subDict("solver"));
+    pressureDict.checkUnknownKeys();
+
+    const Kernel& kernel = kernelOf(schemes);
+    const double l0 = schemes.particleSpacing;
+    n0Number_ = referenceDensity<Dim>(kernel, schemes.reNumberDensity(), l0).n0;
+    n0Gradient_ = referenceDensity<Dim>(kernel, schemes.reGradient(), l0).n0;
+    const auto lap = referenceDensity<Dim>(kernel, schemes.reLaplacian(), l0);
+    // eq (8): a = 2d/(lambda0 n0_lap), divided by rho for -(1/rho) <lap P>
+    laplacianCoefficient_ = 2.0 * Dim / (lap.lambda * lap.n0 * transport.rho);
+}
+
+template <int Dim>
+typename PressureEquation<Dim>::Result
+PressureEquation<Dim>::solve(ParticleSet<Dim>& set, const NeighbourList& list, double dt,
+                             std::span<const double> nPrevious, std::span<std::uint8_t> surface) {
+    const std::size_t n = set.size();
+    if (list.size() != n || surface.size() != n) {
+        throw Error(fmt::format("pressure equation: {} particles, a neighbour list of {} rows "
+                                "and {} surface flags",
+                                n, list.size(), surface.size()));
+    }
+    if (!(dt > 0.0)) {
+        throw Error(fmt::format("pressure equation: time step {} must be positive", dt));
+    }
+    if (needsPreviousNumberDensity() && nPrevious.size() != n) {
+        throw Error(fmt::format("pressure equation: source {} needs the number density at the "
+                                "start of the step ({} values for {} particles)",
+                                source_->name(), nPrevious.size(), n));
+    }
+    const Kernel& kernel = *schemes_.kernel;
+    Result result;
+
+    freeSurface_.mark(set, list, n0Number_, surface);
+    result.surfaceParticles = static_cast<std::size_t>(
+        std::count_if(surface.begin(), surface.end(), [](std::uint8_t s) { return s != 0; }));
+
+    b_.resize(n);
+    source_->compute(
+        {set, list, nPrevious, dt, kernel, n0Number_, schemes_.reGradient(), n0Gradient_}, b_);
+
+    matrix_.assemble(set.kinds(), surface, list, kernel, schemes_.reLaplacian(),
+                     laplacianCoefficient_, compressibility_ / (dt * dt));
+    const std::size_t m = matrix_.unknowns();
+    result.unknowns = m;
+    const auto particleOf = matrix_.particleOf();
+    const auto& p = set.pressure();
+    rhs_.resize(static_cast<Eigen::Index>(m));
+    x_.resize(static_cast<Eigen::Index>(m));
+    for (std::size_t k = 0; k < m; ++k) {
+        const auto i = static_cast<std::size_t>(particleOf[k]);
+        rhs_[static_cast<Eigen::Index>(k)] = b_[i];
+        x_[static_cast<Eigen::Index>(k)] = p[i]; // warm start from the previous pressure
+    }
+
+    if (compressibility_ == 0.0 && m > 0) {
+        result.singularClusters = treatEnclosedClusters(dt);
+    }
+
+    if (m > 0) {
+        result.performance = solver_->solve(matrix_.matrix(), rhs_, x_);
+    } else {
+        result.performance.solver = "none (no unknowns)";
+        result.performance.converged = true;
+    }
+
+    auto& pressure = set.pressure();
+    const auto unknownOf = matrix_.unknownOf();
+    const auto& kinds = set.kinds();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (kinds[i] == ParticleKind::dummy) {
+            continue;
+        }
+        const Index k = unknownOf[i];
+        double value = k >= 0 ? x_[k] : 0.0; // free surface: Dirichlet p = 0
+        if (clampNegative_) {
+            value = std::max(value, 0.0);
+        }
+        pressure[i] = value;
+    }
+    dummy_.apply(set.positions(), kinds, surface, list, pressure);
+
+    if (result.singularClusters != loggedClusters_) {
+        Log::info("pressure: {} enclosed cluster(s) of unknowns without a free-surface particle "
+                  "({} unknowns): mean source removed, regularised with "
+                  "enclosedCompressibility {} 1/Pa",
+                  result.singularClusters, clusters_.members(), enclosedCompressibility_);
+        loggedClusters_ = result.singularClusters;
+    }
+    return result;
+}
+
+template <int Dim>
+std::size_t PressureEquation<Dim>::treatEnclosedClusters(double dt) {
+    const std::size_t count = clusters_.find(matrix_.matrix(), matrix_.touchesSurface());
+    if (count == 0) {
+        return 0;
+    }
+    const auto clusterOf = clusters_.clusterOf();
+    clusterSum_.assign(count, 0.0);
+    clusterSize_.assign(count, 0);
+    for (std::size_t k = 0; k < clusterOf.size(); ++k) {
+        if (clusterOf[k] >= 0) {
+            clusterSum_[static_cast<std::size_t>(clusterOf[k])] +=
+                rhs_[static_cast<Eigen::Index>(k)];
+            ++clusterSize_[static_cast<std::size_t>(clusterOf[k])];
+        }
+    }
+    // The cluster's rows sum to zero, so only a source with zero cluster sum is solvable: remove
+    // the mean (a uniform compression no pressure gradient inside a closed cluster can undo),
+    // then add eps (P_k - P_k^previous), eps = alpha/dt^2, which makes the block positive
+    // definite and, summed over the cluster, keeps its mean pressure at the previous mean.
+    const double eps = enclosedCompressibility_ / (dt * dt);
+    for (std::size_t k = 0; k < clusterOf.size(); ++k) {
+        const Index c = clusterOf[k];
+        if (c < 0) {
+            continue;
+        }
+        const auto row = static_cast<Eigen::Index>(k);
+        const auto cu = static_cast<std::size_t>(c);
+        rhs_[row] += -clusterSum_[cu] / static_cast<double>(clusterSize_[cu]) + eps * x_[row];
+        matrix_.addToDiagonal(static_cast<Index>(k), eps);
+    }
+    return count;
+}
+
+template class PressureEquation<2>;
+template class PressureEquation<3>;
+
+} // namespace mps
