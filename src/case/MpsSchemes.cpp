@@ -28,6 +28,7 @@ MpsSchemes<Dim> MpsSchemes<Dim>::read(const Dictionary& dict) {
     // Pressure gradient (eqs 6-7).
     s.gradient =
         dict.selectOrDefault<typename GradientScheme<Dim>::Registry>("gradient", "CMPS").factory();
+    s.freeSurface = FreeSurfaceCriterion<Dim>::New(dict);
     s.collision = CollisionSettings::read(dict);
 
     dict.checkUnknownKeys();

@@ -2,6 +2,7 @@
 
 #include "kernels/Kernel.hpp"
 #include "operators/Gradient.hpp"
+#include "pressure/FreeSurfaceCriterion.hpp"
 #include "solver/Collision.hpp"
 
 #include <filesystem>
@@ -28,7 +29,8 @@ struct MpsSchemes {
     double particleSpacing = 0.0; // l0 [m]
     std::unique_ptr<Kernel> kernel;
     EffectiveRadii radiiInSpacings;
-    std::unique_ptr<GradientScheme<Dim>> gradient; // pressure gradient (eqs 6-7)
+    std::unique_ptr<GradientScheme<Dim>> gradient;          // pressure gradient (eqs 6-7)
+    std::unique_ptr<FreeSurfaceCriterion<Dim>> freeSurface; // surface particles: p = 0
     CollisionSettings collision;
 
     //- Effective radii in metres.

@@ -60,6 +60,11 @@ public:
 
     bool needsPreviousNumberDensity() const { return source_->needsPreviousNumberDensity(); }
 
+    //- Does a solve that did not converge stop the run (`onFailure: stop` of the solver)?
+    bool stopOnSolverFailure() const {
+        return solver_->controls().onFailure == SolverControls::OnFailure::stop;
+    }
+
     // ---- settings and the last assembly (for logs and tests) ----------------------------------
     const PressureSource<Dim>& source() const { return *source_; }
     double compressibility() const { return compressibility_; }

@@ -19,5 +19,13 @@ effectiveRadius:
   laplacian: 3.1       # eq (8): viscosity and pressure Poisson equation
 
 # Pressure gradient: standard (eq 6) | minimumPressure (Koshizuka, Nobe & Oka 1998) |
-# CMPS (eq 7, Khayyer & Gotoh 2008: pairwise antisymmetric, conserves momentum). Default CMPS.
-gradient: CMPS
+# CMPS (eq 7, Khayyer & Gotoh 2008: pairwise antisymmetric, conserves momentum). Default CMPS;
+# this case uses minimumPressure, with which it runs stably to 1 s (docs/validation.md).
+gradient: minimumPressure
+
+# Free-surface particles (p = 0, Dirichlet): number density below beta n0 (Koshizuka & Oka 1996).
+freeSurface: {criterion: numberDensity, beta: 0.97}
+
+# Collision of particles closer than `distance` spacings (Lee et al. 2011); a numerical repair
+# against clustering, off by default; this case needs it at the wall impact (docs/validation.md).
+collision: {enabled: true, distance: 0.5, restitution: 0.2}

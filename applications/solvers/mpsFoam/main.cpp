@@ -1,0 +1,22 @@
+// mpsFoam: the semi-implicit MPS solver (Koshizuka & Oka 1996; the seed's section 4) for
+// free-surface flow. Reads the case dictionaries, continues from the start time's particles and
+// writes each write time as <time>/particles.vtu with the particles.pvd collection.
+// Exit codes: 0 end time reached or stopped by a signal (state written), 1 bad input,
+// 3 the run broke down (blow-up; see postProcessing/solverStatus).
+
+#include "core/Application.hpp"
+#include "solver/Simulation.hpp"
+
+int main(int argc, char** argv) {
+    mps::Application app("mpsFoam", "Semi-implicit MPS solver for free-surface flow");
+    int status = 0;
+    const int code = app.run(argc, argv, [&](const mps::CaseOptions& options) {
+        mps::Simulation<2> simulation(options);
+        simulation.logSettings();
+        if (options.dryRun) {
+            return;
+        }
+        status = simulation.run();
+    });
+    return code != 0 ? code : status;
+}

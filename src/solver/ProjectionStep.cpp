@@ -1,0 +1,79 @@
+#include "solver/ProjectionStep.hpp"
+
+#include "operators/NumberDensity.hpp"
+#include "operators/ReferenceDensity.hpp"
+
+namespace mps {
+
+template <int Dim>
+ProjectionStep<Dim>::ProjectionStep(const MpsSchemes<Dim>& schemes,
+                                    const TransportProperties<Dim>& transport,
+                                    MomentumTransportModel<Dim>& closure,
+                                    PressureEquation<Dim>& pressure)
+    : schemes_(schemes), transport_(transport), closure_(closure), pressure_(pressure),
+      collision_(schemes.collision, schemes.particleSpacing), search_(schemes.reLargest()),
+      n0Gradient_(
+          referenceDensity<Dim>(*schemes.kernel, schemes.reGradient(), schemes.particleSpacing)
+              .n0) {}
+
+template <int Dim>
+typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Dim>& set,
+                                                                  double dt) {
+    Report report;
+    const std::size_t n = set.size();
+    const auto& kinds = set.kinds();
+    auto& x = set.positions();
+    auto& u = set.velocities();
+
+    // 1. neighbours at x^k, closure
+    search_.build(x, list_);
+    if (pressure_.needsPreviousNumberDensity()) {
+        nPrevious_.resize(n);
+        numberDensity(list_, *schemes_.kernel, schemes_.reNumberDensity(), nPrevious_); // eq (3)
+    }
+    closure_.correct(set, list_, dt);
+
+    // 2. explicit predictor, eqs (22) and (24)
+    acceleration_.assign(n, transport_.g);
+    if (closure_.viscous()) {
+        closure_.addViscousAcceleration(set, list_, acceleration_);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (kinds[i] == ParticleKind::fluid) {
+            u[i] += dt * acceleration_[i];
+            x[i] += dt * u[i];
+        }
+    }
+
+    // 3. collisions, on the candidate pairs at x^k (particles moved < maxCo l0)
+    report.collisions = collision_.apply(set, list_, dt);
+
+    // 4. neighbours at x*, n*, pressure equation
+    search_.build(x, list_);
+    numberDensity(list_, *schemes_.kernel, schemes_.reNumberDensity(), set.numberDensity());
+    surface_.resize(n);
+    report.pressure = pressure_.solve(set, list_, dt, nPrevious_, surface_);
+
+    // 5. correction, eqs (30) and (31)
+    carriesPressure_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        carriesPressure_[i] = kinds[i] != ParticleKind::dummy;
+    }
+    gradP_.resize(n);
+    schemes_.gradient->apply(x, list_, *schemes_.kernel, schemes_.reGradient(), n0Gradient_,
+                             set.pressure(), carriesPressure_, gradP_);
+    const double dtOverRho = dt / transport_.rho;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (kinds[i] == ParticleKind::fluid) {
+            const Vector<Dim> du = -dtOverRho * gradP_[i];
+            u[i] += du;
+            x[i] += dt * du;
+        }
+    }
+    return report;
+}
+
+template class ProjectionStep<2>;
+template class ProjectionStep<3>;
+
+} // namespace mps

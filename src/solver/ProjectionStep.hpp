@@ -1,0 +1,57 @@
+#pragma once
+
+#include "case/MpsSchemes.hpp"
+#include "case/TransportProperties.hpp"
+#include "momentumTransport/MomentumTransportModel.hpp"
+#include "neighbourSearch/NeighbourSearch.hpp"
+#include "pressure/PressureEquation.hpp"
+#include "solver/Collision.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mps {
+
+//- One step of the semi-implicit MPS algorithm (seed section 4, DESIGN.md section 3):
+//    1. neighbours at x^k; closure update (nu_t);
+//    2. explicit predictor u* = u^k + dt (<div(nu grad u)> + g), x* = x^k + dt u* (eqs 22, 24);
+//    3. collisions (if enabled);
+//    4. neighbours at x*, number density n* (eq 3), free surface, pressure equation (eq 2 / 25);
+//    5. correction u^{k+1} = u* - (dt/rho) <grad p^{k+1}>, x^{k+1} = x* + dt (u^{k+1} - u*)
+//       (eqs 30-31; the gradient at x* with the scheme of mpsSchemes).
+//  Only fluid particles move; walls and dummies keep their position and velocity.
+template <int Dim>
+class ProjectionStep {
+public:
+    struct Report {
+        typename PressureEquation<Dim>::Result pressure;
+        std::size_t collisions = 0;
+    };
+
+    ProjectionStep(const MpsSchemes<Dim>& schemes, const TransportProperties<Dim>& transport,
+                   MomentumTransportModel<Dim>& closure, PressureEquation<Dim>& pressure);
+
+    Report advance(ParticleSet<Dim>& set, double dt);
+
+    //- Free-surface flags of the last step (1 = surface), one per particle.
+    const std::vector<std::uint8_t>& surface() const { return surface_; }
+
+private:
+    const MpsSchemes<Dim>& schemes_;
+    const TransportProperties<Dim>& transport_;
+    MomentumTransportModel<Dim>& closure_;
+    PressureEquation<Dim>& pressure_;
+    Collision<Dim> collision_;
+    NeighbourSearch<Dim> search_;
+    double n0Gradient_;
+
+    // Work arrays kept between steps (no allocation once sizes settle).
+    NeighbourList list_;
+    std::vector<Vector<Dim>> acceleration_;
+    std::vector<Vector<Dim>> gradP_;
+    std::vector<double> nPrevious_;
+    std::vector<std::uint8_t> surface_;
+    std::vector<std::uint8_t> carriesPressure_; // fluid and wall-like: in the gradient
+};
+
+} // namespace mps

@@ -1,0 +1,333 @@
+#include "solver/Simulation.hpp"
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "core/StopSignal.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/TimeName.hpp"
+#include "io/TimeWriter.hpp"
+#include "io/VtuReader.hpp"
+#include "operators/NumberDensity.hpp"
+#include "operators/ReferenceDensity.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/core.h>
+#include <fstream>
+
+namespace mps {
+
+namespace {
+
+double wallClock() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::string duration(double seconds) {
+    if (!std::isfinite(seconds) || seconds < 0) {
+        return "?";
+    }
+    const long s = std::lround(seconds);
+    if (s < 60) {
+        return fmt::format("{}s", s);
+    }
+    if (s < 3600) {
+        return fmt::format("{}m{:02}s", s / 60, s % 60);
+    }
+    return fmt::format("{}h{:02}m", s / 3600, (s % 3600) / 60);
+}
+
+Dictionary readCaseDictionary(const std::filesystem::path& caseDir, const std::string& name) {
+    return Dictionary::fromFile(caseDir / name, name);
+}
+
+// The restart record of a written time: the step index and the time step to continue with, so a
+// continued run takes exactly the steps a straight run would have taken.
+constexpr const char* restartRecord = "uniform/time.yaml";
+
+} // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseDir) {
+    // ---- dictionaries: all read and checked before anything else happens ----
+    const auto controlDict = readCaseDictionary(caseDir_, "system/controlDict.yaml");
+    control_ = ControlDict::read(controlDict);
+    controlDict.checkUnknownKeys();
+
+    const auto schemesDict = readCaseDictionary(caseDir_, "system/mpsSchemes.yaml");
+    schemes_ = MpsSchemes<Dim>::read(schemesDict);
+
+    const auto transportDict = readCaseDictionary(caseDir_, "constant/transportProperties.yaml");
+    transport_ = TransportProperties<Dim>::read(transportDict);
+
+    const auto lapReference =
+        referenceDensity<Dim>(*schemes_.kernel, schemes_.reLaplacian(), schemes_.particleSpacing);
+    const MomentumTransportContext<Dim> context{schemes_, transport_, lapReference};
+    const auto transportModelDict = readCaseDictionary(caseDir_, "constant/momentumTransport.yaml");
+    closure_ = MomentumTransportModel<Dim>::New(transportModelDict, context);
+    transportModelDict.checkUnknownKeys();
+
+    const auto solutionDict = readCaseDictionary(caseDir_, "system/mpsSolution.yaml");
+    pressure_ = std::make_unique<PressureEquation<Dim>>(solutionDict.subDict("pressure"), schemes_,
+                                                        transport_, *schemes_.freeSurface);
+    solutionDict.checkUnknownKeys();
+
+    dictionaries_ = {controlDict, schemesDict, transportDict, transportModelDict, solutionDict};
+
+    // ---- the start time ----
+    const auto times = listTimeDirectories(caseDir_);
+    std::filesystem::path startFile;
+    if (control_.startFrom == ControlDict::StartFrom::latestTime) {
+        if (times.empty()) {
+            throw Error(fmt::format("startFrom latestTime: no time directory with particles.vtu "
+                                    "in {} (run mpsGenerateParticles first)",
+                                    caseDir_.string()));
+        }
+        startTime_ = times.back().first;
+        startFile = times.back().second / "particles.vtu";
+    } else {
+        startTime_ = control_.startTime;
+        const std::string name = timeName(startTime_, control_.writePrecision);
+        startFile = caseDir_ / name / "particles.vtu";
+        if (!std::filesystem::exists(startFile)) {
+            throw Error(fmt::format("no particles at the start time {}: {} not found (run "
+                                    "mpsGenerateParticles first, or set startFrom: latestTime)",
+                                    startTime_,
+                                    (std::filesystem::path(name) / "particles.vtu").string()));
+        }
+    }
+    if (!(control_.endTime > startTime_)) {
+        throw Error(fmt::format("the start time {} is not before endTime {} "
+                                "(system/controlDict.yaml)",
+                                startTime_, control_.endTime));
+    }
+    // The time is the file's TimeValue (exact), not its rounded directory name.
+    particles_ = readVtu<Dim>(startFile, &startTime_);
+    time_ = startTime_;
+    haveRestartRecord_ = false;
+    deltaT_ = control_.deltaT;
+    const auto record = startFile.parent_path() / restartRecord;
+    if (std::filesystem::exists(record)) {
+        const auto r = Dictionary::fromFile(record);
+        startStep_ = r.getIntOrDefault("step", 0, Range::nonNegative());
+        const double recorded = r.get("deltaT", Range::positive());
+        r.checkUnknownKeys();
+        if (control_.adjustTimeStep) {
+            deltaT_ = recorded;
+            haveRestartRecord_ = true;
+        }
+    }
+
+    // ---- function objects (optional file) ----
+    const FunctionObjectContext foContext{caseDir_, startTime_, schemes_.particleSpacing,
+                                          transport_.rho, transport_.g.norm()};
+    const auto functionsFile = caseDir_ / "system/functions.yaml";
+    if (std::filesystem::exists(functionsFile)) {
+        const auto functionsDict = readCaseDictionary(caseDir_, "system/functions.yaml");
+        functions_ = std::make_unique<FunctionObjectList<Dim>>(functionsDict, foContext);
+        functionsDict.checkUnknownKeys();
+        dictionaries_.push_back(functionsDict);
+    }
+
+    // ---- fields and stages ----
+    particles_.addScalarField("freeSurface");
+    closure_->allocateFields(particles_);
+    step_ = std::make_unique<ProjectionStep<Dim>>(schemes_, transport_, *closure_, *pressure_);
+    // lambda0 / (2d): the explicit diffusion limit of the Laplacian of eq (8).
+    timeStep_ = std::make_unique<TimeStepControl>(control_, schemes_.particleSpacing,
+                                                  lapReference.lambda / (2.0 * Dim));
+    const double n0 = referenceDensity<Dim>(*schemes_.kernel, schemes_.reNumberDensity(),
+                                            schemes_.particleSpacing)
+                          .n0;
+    blowUp_ =
+        std::make_unique<BlowUpDetector<Dim>>(control_.blowUp, particles_, transport_.g.norm(), n0);
+}
+
+template <int Dim>
+Simulation<Dim>::~Simulation() = default;
+
+template <int Dim>
+void Simulation<Dim>::logSettings() const {
+    for (const auto& d : dictionaries_) {
+        d.logSettings();
+    }
+    Log::info("start: time {} (step {}), {} particles: {} fluid, {} wall, {} dummy, {} moving",
+              startTime_, startStep_, particles_.size(), particles_.count(ParticleKind::fluid),
+              particles_.count(ParticleKind::wall), particles_.count(ParticleKind::dummy),
+              particles_.count(ParticleKind::movingBody));
+    Log::info("closure {}; blow-up limits: |u| < {:.4g} m/s", closure_->name(),
+              blowUp_->maxVelocity());
+}
+
+template <int Dim>
+void Simulation<Dim>::write(double time, int step, double dt) {
+    const auto dir = caseDir_ / timeName(time, control_.writePrecision);
+    std::filesystem::create_directories(dir / "uniform");
+    writeFileAtomically(dir / restartRecord, [&](const std::filesystem::path& tmp) {
+        std::ofstream out(tmp);
+        out << fmt::format("# restart record written by mpsFoam\nstep: {}\ndeltaT: {}\n", step, dt);
+        if (!out) {
+            throw Error("cannot write the restart record");
+        }
+    });
+    TimeWriter<Dim> writer(caseDir_, false);
+    writer.write(particles_, time);
+    if (functions_) {
+        functions_->flush();
+    }
+}
+
+template <int Dim>
+void Simulation<Dim>::writeStatus(Status status, const std::string& reason,
+                                  double failureTime) const {
+    const auto dir = caseDir_ / "postProcessing/solverStatus" / timeName(startTime_);
+    std::filesystem::create_directories(dir);
+    const char* text = status == Status::completed     ? "completed"
+                       : status == Status::interrupted ? "interrupted"
+                                                       : "failed";
+    writeFileAtomically(dir / "status.yaml", [&](const std::filesystem::path& tmp) {
+        std::ofstream out(tmp);
+        out << "# written by mpsFoam at the end of a run\n";
+        out << fmt::format("status: {}\n", text);
+        out << fmt::format("startTime: {}\nendTime: {}\n", startTime_, control_.endTime);
+        // The successful simulation time (seed Table 2): the last time reached without failure.
+        out << fmt::format("successfulTime: {}\n", time_);
+        if (status == Status::failed) {
+            out << fmt::format("failureTime: {}\n", failureTime);
+            out << fmt::format("reason: \"{}\"\n", reason);
+        }
+        out << fmt::format("wallClock: {:.3f}\n", wallClock() - wallClockStart_);
+        if (!out) {
+            throw Error("cannot write the solver status");
+        }
+    });
+}
+
+template <int Dim>
+void Simulation<Dim>::logStep(int step, double dt,
+                              const typename ProjectionStep<Dim>::Report& report) const {
+    double maxSpeed = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        if (particles_.kinds()[i] == ParticleKind::fluid) {
+            maxSpeed = std::max(maxSpeed, particles_.velocities()[i].norm());
+        }
+    }
+    const double elapsed = wallClock() - wallClockStart_;
+    const double done = time_ - startTime_;
+    const double eta = done > 0 ? elapsed / done * (control_.endTime - time_) : -1.0;
+    const auto& perf = report.pressure.performance;
+    Log::info("step {}  t = {:.6g}  dt = {:.3g}  Co = {:.3f}  {} {} it res {:.2e}  surface {}  "
+              "{}  ETA {}",
+              step, time_, dt, timeStep_->courant(dt, maxSpeed), perf.solver, perf.iterations,
+              perf.finalResidual, report.pressure.surfaceParticles, duration(elapsed),
+              duration(eta));
+}
+
+template <int Dim>
+int Simulation<Dim>::run() {
+    StopSignal::install();
+    wallClockStart_ = wallClock();
+    if (functions_) {
+        functions_->execute(particles_, time_, startStep_);
+    }
+    // Write times on one grid anchored at t = 0, so a restarted run writes (and lands its steps)
+    // exactly where a straight run does.
+    long writeIndex = std::lround(std::floor(startTime_ / control_.writeInterval + 1e-9)) + 1;
+    double nextWrite = static_cast<double>(writeIndex) * control_.writeInterval;
+    int step = startStep_;
+    auto maxFluidSpeed = [&] {
+        double m = 0.0;
+        for (std::size_t i = 0; i < particles_.size(); ++i) {
+            if (particles_.kinds()[i] == ParticleKind::fluid) {
+                m = std::max(m, particles_.velocities()[i].norm());
+            }
+        }
+        return m;
+    };
+    // A restart continues with the recorded step; a fresh start limits deltaT at once.
+    double dt = haveRestartRecord_ ? deltaT_
+                                   : timeStep_->limit(deltaT_, maxFluidSpeed(),
+                                                      closure_->maxViscosity(particles_));
+    const double endTolerance = 1e-9 * std::max(1.0, control_.endTime);
+
+    while (time_ < control_.endTime - endTolerance) {
+        const double target = std::min(nextWrite, control_.endTime);
+        const double stepDt = TimeStepControl::landOn(time_, dt, target);
+        if (stepDt < control_.minDeltaT) {
+            const std::string reason = fmt::format("time step {:.3g} s below minDeltaT {:.3g} s",
+                                                   stepDt, control_.minDeltaT);
+            Log::error(fmt::format("run failed at t = {}: {}", time_, reason));
+            writeStatus(Status::failed, reason, time_);
+            return 3;
+        }
+        const auto report = step_->advance(particles_, stepDt);
+        ++step;
+        const double newTime = time_ + stepDt;
+        auto& flags = particles_.scalarField("freeSurface");
+        for (std::size_t i = 0; i < particles_.size(); ++i) {
+            flags[i] = step_->surface()[i];
+        }
+
+        std::optional<std::string> failure = blowUp_->check(particles_);
+        const auto& perf = report.pressure.performance;
+        if (!failure && !perf.converged) {
+            const std::string message =
+                fmt::format("pressure solver {} did not converge in {} iterations (residual "
+                            "{:.3e})",
+                            perf.solver, perf.iterations, perf.finalResidual);
+            if (pressure_->stopOnSolverFailure()) {
+                failure = message;
+            } else {
+                Log::warning("step {}: {}", step, message);
+            }
+        }
+        if (failure) {
+            Log::error(fmt::format("run failed in the step from t = {} to t = {}: {}", time_,
+                                   newTime, *failure));
+            Log::error(fmt::format("successful simulation time: {} s; the last written time "
+                                   "is kept",
+                                   time_));
+            writeStatus(Status::failed, *failure, newTime);
+            if (functions_) {
+                functions_->flush();
+            }
+            return 3;
+        }
+        time_ = newTime;
+        if (functions_) {
+            functions_->execute(particles_, time_, step);
+        }
+        // The next step grows from the unlanded dt, so landing on a write time does not slow
+        // the run down.
+        dt = timeStep_->next(dt, maxFluidSpeed(), closure_->maxViscosity(particles_));
+        const bool atWrite = std::abs(time_ - target) <= endTolerance;
+        if ((step - startStep_) % control_.logInterval == 0 || atWrite) {
+            logStep(step, stepDt, report);
+        }
+        if (atWrite) {
+            write(time_, step, dt);
+            Log::info("wrote time {}", timeName(time_, control_.writePrecision));
+            if (target == nextWrite) {
+                nextWrite = static_cast<double>(++writeIndex) * control_.writeInterval;
+            }
+        }
+        if (StopSignal::requested()) {
+            if (!atWrite) {
+                write(time_, step, dt);
+            }
+            Log::info("signal {} received: wrote time {} and stopped", StopSignal::signal(),
+                      timeName(time_, control_.writePrecision));
+            writeStatus(Status::interrupted, "", time_);
+            return 0;
+        }
+    }
+    writeStatus(Status::completed, "", time_);
+    Log::info("end time {} reached in {} steps, {}", control_.endTime, step - startStep_,
+              duration(wallClock() - wallClockStart_));
+    return 0;
+}
+
+template class Simulation<2>;
+
+} // namespace mps

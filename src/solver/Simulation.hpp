@@ -1,0 +1,66 @@
+#pragma once
+
+#include "case/ControlDict.hpp"
+#include "case/MpsSchemes.hpp"
+#include "case/TransportProperties.hpp"
+#include "core/Application.hpp"
+#include "core/Dictionary.hpp"
+#include "functionObjects/FunctionObjectList.hpp"
+#include "momentumTransport/MomentumTransportModel.hpp"
+#include "pressure/FreeSurfaceCriterion.hpp"
+#include "pressure/PressureEquation.hpp"
+#include "solver/BlowUpDetector.hpp"
+#include "solver/ProjectionStep.hpp"
+#include "solver/TimeStepControl.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+namespace mps {
+
+//- A solver run of one case: reads and checks every dictionary and the start time's particles
+//  in the constructor (nothing is written there), then run() advances to endTime, writing at
+//  write times, running the function objects, and stopping cleanly on a signal or a blow-up.
+template <int Dim>
+class Simulation {
+public:
+    enum class Status { completed, interrupted, failed };
+
+    explicit Simulation(const CaseOptions& options);
+    ~Simulation();
+
+    //- Returns the process exit code: 0 completed or interrupted (state written), 3 failed.
+    int run();
+
+    //- Print the resolved settings (every dictionary value and default).
+    void logSettings() const;
+
+private:
+    void write(double time, int step, double dt);
+    void writeStatus(Status status, const std::string& reason, double failureTime) const;
+    void logStep(int step, double dt, const typename ProjectionStep<Dim>::Report& report) const;
+
+    std::filesystem::path caseDir_;
+    std::vector<Dictionary> dictionaries_; // kept for logSettings()
+    ControlDict control_;
+    MpsSchemes<Dim> schemes_;
+    TransportProperties<Dim> transport_;
+    std::unique_ptr<MomentumTransportModel<Dim>> closure_;
+    std::unique_ptr<PressureEquation<Dim>> pressure_;
+    std::unique_ptr<FunctionObjectList<Dim>> functions_;
+    std::unique_ptr<ProjectionStep<Dim>> step_;
+    std::unique_ptr<TimeStepControl> timeStep_;
+    std::unique_ptr<BlowUpDetector<Dim>> blowUp_;
+
+    ParticleSet<Dim> particles_;
+    double startTime_ = 0.0;
+    double time_ = 0.0;
+    double deltaT_ = 0.0;
+    int startStep_ = 0;
+    bool haveRestartRecord_ = false; // deltaT_ is the recorded next step of a written time
+    double wallClockStart_ = 0.0;
+    std::size_t lastSurfaceCount_ = 0;
+};
+
+} // namespace mps
