@@ -12,3 +12,13 @@ gtest_discover_tests(mpsUnitTests DISCOVERY_TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt)
     add_subdirectory(cases)
 endif()
+
+# Regression tests: short runs of small cases through the library (generator + solver), compared
+# with exact or reduced quantities.
+file(GLOB MPS_REGRESSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp)
+if(MPS_REGRESSION_TESTS)
+    add_executable(mpsRegressionTests ${MPS_REGRESSION_TESTS})
+    target_link_libraries(mpsRegressionTests PRIVATE mps GTest::gtest GTest::gtest_main)
+    target_compile_definitions(mpsRegressionTests PRIVATE MPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(mpsRegressionTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

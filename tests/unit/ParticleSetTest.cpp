@@ -1,8 +1,7 @@
 #include "particles/ParticleSet.hpp"
 
-#include <gtest/gtest.h>
-
 #include <array>
+#include <gtest/gtest.h>
 
 using namespace mps;
 

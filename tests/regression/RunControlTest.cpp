@@ -1,0 +1,93 @@
+// Restart, blow-up detection and a short dam break, on small cases that run in seconds.
+
+#include "ScratchCase.hpp"
+
+#include <algorithm>
+
+using namespace mps;
+using mps::test::ScratchCase;
+
+namespace {
+
+// Stored from this code (GCC 12, -O3, the tutorial's settings at l0 = 0.0146 m) at t = 0.2 s:
+// largest fluid x and largest fluid pressure.
+constexpr double storedFront = 0.429271;      // m
+constexpr double storedMaxPressure = 2075.93; // Pa
+
+// A small dam break: the tutorial's geometry at the seed's coarse spacing scaled to the column.
+void makeTinyDamBreak(ScratchCase& c, const std::string& endTime, const std::string& write) {
+    c.edit("system/mpsSchemes.yaml", "particleSpacing: 0.0073", "particleSpacing: 0.0146");
+    c.edit("system/controlDict.yaml", "endTime: 1.0 ", "endTime: " + endTime + " ");
+    c.edit("system/controlDict.yaml", "writeInterval: 0.05 ", "writeInterval: " + write + " ");
+}
+
+} // namespace
+
+TEST(Restart, ContinuedRunEqualsStraightRunExactly) {
+    ScratchCase straight(test::sourceDir() / "tutorials/damBreak");
+    makeTinyDamBreak(straight, "0.1", "0.05");
+    straight.generate();
+    ASSERT_EQ(straight.solve(), 0);
+
+    ScratchCase restarted(test::sourceDir() / "tutorials/damBreak");
+    makeTinyDamBreak(restarted, "0.05", "0.05");
+    restarted.generate();
+    ASSERT_EQ(restarted.solve(), 0);
+    restarted.edit("system/controlDict.yaml", "endTime: 0.05 ", "endTime: 0.1 ");
+    restarted.edit("system/controlDict.yaml", "startFrom: startTime", "startFrom: latestTime");
+    ASSERT_EQ(restarted.solve(), 0);
+
+    // Every field is written in Float64 and read back bit for bit, the step count and next time
+    // step are recorded with the time, and each step is deterministic: the continued run takes
+    // exactly the same steps, so the states are identical (tolerance zero).
+    const auto a = straight.at(0.1);
+    const auto b = restarted.at(0.1);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a.positions()[i], b.positions()[i]) << "particle " << i;
+        ASSERT_EQ(a.velocities()[i], b.velocities()[i]) << "particle " << i;
+        ASSERT_EQ(a.pressure()[i], b.pressure()[i]) << "particle " << i;
+    }
+    // The collection lists 0, 0.05 and 0.1 once each.
+    const auto pvd = restarted.read("particles.pvd");
+    EXPECT_NE(pvd.find("file=\"0.05/particles.vtu\""), std::string::npos);
+    EXPECT_NE(pvd.find("file=\"0.1/particles.vtu\""), std::string::npos);
+}
+
+TEST(BlowUp, TimeStepFarAboveCourantStopsWithExitCode3) {
+    ScratchCase c(test::sourceDir() / "tutorials/damBreak");
+    makeTinyDamBreak(c, "0.5", "0.1");
+    c.edit("system/controlDict.yaml", "deltaT: 1.0e-4 ", "deltaT: 0.02 ");
+    c.edit("system/controlDict.yaml", "adjustTimeStep: true ", "adjustTimeStep: false ");
+    c.generate();
+    EXPECT_EQ(c.solve(), 3);
+    const auto status = c.read("postProcessing/solverStatus/0/status.yaml");
+    EXPECT_NE(status.find("status: failed"), std::string::npos) << status;
+    EXPECT_NE(status.find("failureTime:"), std::string::npos) << status;
+    EXPECT_NE(status.find("successfulTime:"), std::string::npos) << status;
+    // Nothing of the failed state was written: the last written time is a good one.
+    EXPECT_FALSE(std::filesystem::exists(c.dir() / "0.5"));
+}
+
+TEST(DamBreakRegression, FrontAndPressureAtPointTwoSeconds) {
+    ScratchCase c(test::sourceDir() / "tutorials/damBreak");
+    makeTinyDamBreak(c, "0.2", "0.1");
+    c.generate();
+    ASSERT_EQ(c.solve(), 0);
+    const auto set = c.at(0.2);
+    double front = 0.0;
+    double maxPressure = 0.0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (set.kinds()[i] == ParticleKind::fluid) {
+            front = std::max(front, set.positions()[i].x());
+            maxPressure = std::max(maxPressure, set.pressure()[i]);
+        }
+    }
+    std::printf("front %.6f m, max fluid pressure %.2f Pa\n", front, maxPressure);
+    // Tolerances: the front of a particle method moves by whole particles when round-off
+    // differences (another compiler, flags) reorder near-ties, so 2% (about one spacing of
+    // 0.0146 m at 0.3 m); the maximum pressure is a single-particle value with the PPE's
+    // particle-scale noise, so 10%.
+    EXPECT_NEAR(front, storedFront, 0.02 * storedFront);
+    EXPECT_NEAR(maxPressure, storedMaxPressure, 0.10 * storedMaxPressure);
+}
