@@ -6,7 +6,7 @@ pressure:
   clampNegative: true      # p = max(p, 0) after the solve, as the sample program does
   solver:
     type: PCG              # jacobi (eq 25, "without ICCG") | CG | PCG | cholmod (eqs 26-29)
-    preconditioner: DIC    # incomplete Cholesky: PCG + DIC = ICCG
+    preconditioner: IC0    # zero-fill incomplete Cholesky: PCG + IC0 = ICCG (DIC: diagonal-only)
     tolerance: 1.0e-8
     relTol: 0
     maxIter: 2000
