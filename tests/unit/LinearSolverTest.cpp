@@ -158,10 +158,10 @@ protected:
 
 // Agreement. With normalised residual rho = ||b - A x|| / ||b|| <= tol, the error satisfies
 // ||x - x*|| = ||A^-1 (b - A x)|| <= ||A^-1|| rho ||b|| <= cond(A) rho ||x*|| (as
-// ||b|| <= ||A|| ||x*||). The 30 x 30 lattice has cond(A) ~ 1.5e3 (smallest eigenvalue that of
-// the slowest mode, about 11.6 (pi / 60)^2 = 0.032 for the KF5/3.1 stencil with one Dirichlet
-// side, largest below 2 max A_ii = 50); the random M-matrix is better conditioned. At
-// tol = 1e-10 every iterative solution is within 1.5e-7 of the direct one; we allow 1e-6.
+// ||b|| <= ||A|| ||x*||). The 30 x 30 lattice has cond(A) = 745 (dense eigenvalues: smallest
+// 0.031, the slowest mode's 11.6 (pi / 60)^2 = 0.032 for the KF5/3.1 stencil with one
+// Dirichlet side; largest 23.2); the random M-matrix 85. At tol = 1e-10 every iterative
+// solution is within 7.5e-8 of the direct one; we allow 1e-6.
 TEST_F(LinearSolverTest, AllSolversReachToleranceAndAgreeWithCholmod) {
     const std::vector<std::pair<std::string, SparseMatrix>> systems{
         {"lattice 30x30", latticeMatrix(30, 30, 3.1)}, {"random M-matrix", randomMMatrix(400, 7)}};
@@ -173,7 +173,7 @@ TEST_F(LinearSolverTest, AllSolversReachToleranceAndAgreeWithCholmod) {
         const SolverPerformance direct = solvers.at("cholmod")->solve(A, b, reference);
         ASSERT_TRUE(direct.converged);
         EXPECT_EQ(direct.iterations, 1);
-        // a backward-stable direct solve leaves ~eps cond(A) = 3e-13
+        // a backward-stable direct solve leaves a residual of a few eps cond(A) = 1.7e-13
         EXPECT_LT(normalisedResidual(A, b, reference), 1e-12);
         for (auto& [name, solver] : solvers) {
             SCOPED_TRACE(name);
@@ -192,8 +192,9 @@ TEST_F(LinearSolverTest, AllSolversReachToleranceAndAgreeWithCholmod) {
     }
 }
 
-// Dense LLT (Eigen, an independent code) on a 12 x 12 lattice (132 unknowns, cond ~ 300) and a
-// small random M-matrix: both are backward stable, so they agree to ~cond * eps = 1e-13.
+// Dense LLT (Eigen, an independent code) on a 12 x 12 lattice (132 unknowns, cond = 123) and a
+// small random M-matrix (cond = 78): both are backward stable, so they agree to ~cond * eps
+// = 3e-14.
 TEST_F(LinearSolverTest, CholmodMatchesDenseCholesky) {
     for (const SparseMatrix& A : {latticeMatrix(12, 12, 3.1), randomMMatrix(60, 3)}) {
         const Eigen::VectorXd b = randomVector(A.rows(), 5);
@@ -322,7 +323,7 @@ TEST_F(LinearSolverTest, JacobiSweepIsSeedEquation25) {
 // IC(0) is defined by (L L^T)_ij = A_ij on A's pattern (Meijerink & van der Vorst 1977); DIC
 // keeps A's off-diagonals in its factors and so matches only the diagonal. 10 x 10 lattice,
 // re = 3.1: the stencil is full of triangles, so the two differ. M is recovered by inverting
-// M^-1 (cond(M) ~ cond(A) ~ 1e2, so ~1e-13 accuracy; we allow 1e-10 of max A_ii ~ 19).
+// M^-1 (cond(M) ~ cond(A) = 86, so ~1e-13 accuracy; we allow 1e-9, 5e-11 of max A_ii = 19).
 TEST_F(LinearSolverTest, IC0MatchesAOnItsPatternAndDICOnlyOnTheDiagonal) {
     const SparseMatrix A = latticeMatrix(10, 10, 3.1);
     const Eigen::MatrixXd dense(A);

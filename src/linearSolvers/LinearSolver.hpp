@@ -1,0 +1,56 @@
+#pragma once
+
+#include "core/Dictionary.hpp"
+#include "core/Registry.hpp"
+#include "linearSolvers/SparseMatrix.hpp"
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+namespace mps {
+
+//- Controls shared by every solver (system/mpsSolution.yaml, `pressure.solver` dictionary).
+struct SolverControls {
+    double tolerance = 1e-8; // stop when the normalised residual is below this
+    double relTol = 0.0;     // ... or below relTol times the initial normalised residual
+    int maxIter = 1000;
+    enum class OnFailure { stop, warn };
+    OnFailure onFailure = OnFailure::stop;
+
+    static SolverControls read(const Dictionary& dict);
+
+    //- The stopping test shared by every solver: residual <= tolerance, or residual <= relTol
+    //  times the initial residual (both normalised, ||b - A x||_2 / ||b||_2). False for NaN.
+    bool converged(double residual, double initialResidual) const;
+};
+
+//- What one solve did: logged every solve, and checked by the caller.
+struct SolverPerformance {
+    std::string solver;
+    int iterations = 0;
+    double initialResidual = 0.0; // normalised residual of the initial guess
+    double finalResidual = 0.0;
+    bool converged = false;
+};
+
+//- Solver of A x = b for the symmetric positive definite pressure matrix (family "linear solver").
+class LinearSolver {
+public:
+    static constexpr const char* familyName = "linear solver";
+    using Registry = mps::Registry<LinearSolver, const Dictionary&>;
+
+    virtual ~LinearSolver() = default;
+
+    //- Solve A x = b; x holds the initial guess on entry (the previous step's pressure) and the
+    //  solution on exit. Never throws for non-convergence: the caller reads `converged`.
+    virtual SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b,
+                                    Eigen::VectorXd& x) = 0;
+
+    virtual const SolverControls& controls() const = 0;
+
+    //- From the `solver` dictionary: `{type: PCG, preconditioner: DIC, tolerance: 1e-8, ...}`.
+    static std::unique_ptr<LinearSolver> New(const Dictionary& solverDict);
+};
+
+} // namespace mps
