@@ -2,6 +2,8 @@
 
 #include "operators/Gradient.hpp"
 
+#include <vector>
+
 namespace mps {
 
 //- eq (7), CMPS (Khayyer & Gotoh 2008): c_ij = (phi_i + phi_j) - (phiMin_i + phiMin_j).
@@ -17,6 +19,10 @@ public:
                std::span<const std::uint8_t> participates,
                std::span<Vector<Dim>> grad) const override;
     std::string name() const override { return "CMPS"; }
+
+private:
+    // Local minima, kept between calls: the gradient runs every step.
+    mutable std::vector<double> phiMin_;
 };
 
 } // namespace mps

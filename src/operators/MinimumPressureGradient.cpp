@@ -13,9 +13,9 @@ void MinimumPressureGradient<Dim>::apply(std::span<const Vector<Dim>> x, const N
                                          std::span<const double> phi,
                                          std::span<const std::uint8_t> participates,
                                          std::span<Vector<Dim>> grad) const {
-    std::vector<double> phiMin(phi.size());
-    localMinimum(list, re, phi, participates, phiMin);
-    const std::span<const double> m(phiMin);
+    phiMin_.resize(phi.size());
+    localMinimum(list, re, phi, participates, phiMin_);
+    const std::span<const double> m(phiMin_);
     // Koshizuka, Nobe & Oka 1998: phi_j - min phi
     detail::gradientSum<Dim>("minimumPressure gradient", x, list, kernel, re, n0, phi, participates,
                              grad, [phi, m](std::size_t i, Index j) { return phi[j] - m[i]; });

@@ -2,6 +2,8 @@
 
 #include "operators/Gradient.hpp"
 
+#include <vector>
+
 namespace mps {
 
 //- Koshizuka, Nobe & Oka 1998: eq (6) with phi_i replaced by its local minimum,
@@ -16,6 +18,10 @@ public:
                std::span<const std::uint8_t> participates,
                std::span<Vector<Dim>> grad) const override;
     std::string name() const override { return "minimumPressure"; }
+
+private:
+    // Local minima, kept between calls: the gradient runs every step.
+    mutable std::vector<double> phiMin_;
 };
 
 } // namespace mps

@@ -205,14 +205,19 @@ void Simulation<Dim>::writeStatus(Status status, const std::string& reason,
 }
 
 template <int Dim>
-void Simulation<Dim>::logStep(int step, double dt,
-                              const typename ProjectionStep<Dim>::Report& report) const {
-    double maxSpeed = 0.0;
+double Simulation<Dim>::maxFluidSpeed() const {
+    double m = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
         if (particles_.kinds()[i] == ParticleKind::fluid) {
-            maxSpeed = std::max(maxSpeed, particles_.velocities()[i].norm());
+            m = std::max(m, particles_.velocities()[i].norm());
         }
     }
+    return m;
+}
+
+template <int Dim>
+void Simulation<Dim>::logStep(int step, double dt, double maxSpeed,
+                              const typename ProjectionStep<Dim>::Report& report) const {
     const double elapsed = wallClock() - wallClockStart_;
     const double done = time_ - startTime_;
     const double eta = done > 0 ? elapsed / done * (control_.endTime - time_) : -1.0;
@@ -236,15 +241,6 @@ int Simulation<Dim>::run() {
     long writeIndex = std::lround(std::floor(startTime_ / control_.writeInterval + 1e-9)) + 1;
     double nextWrite = static_cast<double>(writeIndex) * control_.writeInterval;
     int step = startStep_;
-    auto maxFluidSpeed = [&] {
-        double m = 0.0;
-        for (std::size_t i = 0; i < particles_.size(); ++i) {
-            if (particles_.kinds()[i] == ParticleKind::fluid) {
-                m = std::max(m, particles_.velocities()[i].norm());
-            }
-        }
-        return m;
-    };
     // A restart continues with the recorded step; a fresh start limits deltaT at once.
     double dt = haveRestartRecord_ ? deltaT_
                                    : timeStep_->limit(deltaT_, maxFluidSpeed(),
@@ -300,10 +296,11 @@ int Simulation<Dim>::run() {
         }
         // The next step grows from the unlanded dt, so landing on a write time does not slow
         // the run down.
-        dt = timeStep_->next(dt, maxFluidSpeed(), closure_->maxViscosity(particles_));
+        const double maxSpeed = maxFluidSpeed();
+        dt = timeStep_->next(dt, maxSpeed, closure_->maxViscosity(particles_));
         const bool atWrite = std::abs(time_ - target) <= endTolerance;
         if ((step - startStep_) % control_.logInterval == 0 || atWrite) {
-            logStep(step, stepDt, report);
+            logStep(step, stepDt, maxSpeed, report);
         }
         if (atWrite) {
             write(time_, step, dt);

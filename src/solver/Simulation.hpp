@@ -39,7 +39,10 @@ public:
 private:
     void write(double time, int step, double dt);
     void writeStatus(Status status, const std::string& reason, double failureTime) const;
-    void logStep(int step, double dt, const typename ProjectionStep<Dim>::Report& report) const;
+    //- Largest fluid speed, for the Courant limit and the log line.
+    double maxFluidSpeed() const;
+    void logStep(int step, double dt, double maxSpeed,
+                 const typename ProjectionStep<Dim>::Report& report) const;
 
     std::filesystem::path caseDir_;
     std::vector<Dictionary> dictionaries_; // kept for logSettings()
@@ -60,7 +63,6 @@ private:
     int startStep_ = 0;
     bool haveRestartRecord_ = false; // deltaT_ is the recorded next step of a written time
     double wallClockStart_ = 0.0;
-    std::size_t lastSurfaceCount_ = 0;
 };
 
 } // namespace mps
