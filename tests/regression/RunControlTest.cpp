@@ -65,8 +65,15 @@ TEST(BlowUp, TimeStepFarAboveCourantStopsWithExitCode3) {
     EXPECT_NE(status.find("status: failed"), std::string::npos) << status;
     EXPECT_NE(status.find("failureTime:"), std::string::npos) << status;
     EXPECT_NE(status.find("successfulTime:"), std::string::npos) << status;
-    // Nothing of the failed state was written: the last written time is a good one.
-    EXPECT_FALSE(std::filesystem::exists(c.dir() / "0.5"));
+    // Nothing of the failed state was written: every written time is at or before the
+    // successful simulation time, and the run did fail before endTime.
+    const auto at = status.find("successfulTime: ");
+    ASSERT_NE(at, std::string::npos);
+    const double successful = std::stod(status.substr(at + 16));
+    EXPECT_LT(successful, 0.5);
+    const auto written = listTimeDirectories(c.dir());
+    ASSERT_FALSE(written.empty());
+    EXPECT_LE(written.back().first, successful);
 }
 
 TEST(DamBreakRegression, FrontAndPressureAtPointTwoSeconds) {
