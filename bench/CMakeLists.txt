@@ -5,3 +5,5 @@ foreach(bench_src IN LISTS MPS_BENCHES)
     target_link_libraries(${bench_name} PRIVATE mps benchmark::benchmark)
     set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+# stepStages runs the damBreak tutorial from the source tree.
+target_compile_definitions(stepStages PRIVATE MPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "core/StageClock.hpp"
 #include "operators/ReferenceDensity.hpp"
 
 #include <algorithm>
@@ -76,6 +77,7 @@ PressureEquation<Dim>::solve(ParticleSet<Dim>& set, const NeighbourList& list, d
     }
     const Kernel& kernel = *schemes_.kernel;
     Result result;
+    StageClock clock;
 
     freeSurface_.mark(set, list, n0Number_, surface);
     result.surfaceParticles = static_cast<std::size_t>(
@@ -103,12 +105,15 @@ PressureEquation<Dim>::solve(ParticleSet<Dim>& set, const NeighbourList& list, d
         result.singularClusters = treatEnclosedClusters(dt);
     }
 
+    result.assemblySeconds = clock.lap();
     if (m > 0) {
         result.performance = solver_->solve(matrix_.matrix(), rhs_, x_);
     } else {
         result.performance.solver = "none (no unknowns)";
         result.performance.converged = true;
     }
+
+    result.solveSeconds = clock.lap();
 
     auto& pressure = set.pressure();
     const auto unknownOf = matrix_.unknownOf();

@@ -46,6 +46,8 @@ public:
         std::size_t unknowns = 0;
         std::size_t singularClusters = 0; // enclosed clusters treated (0 when alpha_c > 0)
         SolverPerformance performance;
+        double assemblySeconds = 0.0; // surface, source, matrix, clusters (wall clock)
+        double solveSeconds = 0.0;    // the linear solver (wall clock)
     };
 
     //- One PPE solve. On entry: set positions r*, velocities u*, numberDensity() = n* at r*

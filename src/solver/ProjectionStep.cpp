@@ -20,6 +20,7 @@ template <int Dim>
 typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Dim>& set,
                                                                   double dt) {
     Report report;
+    StageClock clock;
     const std::size_t n = set.size();
     const auto& kinds = set.kinds();
     auto& x = set.positions();
@@ -27,6 +28,7 @@ typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Di
 
     // 1. neighbours at x^k, closure
     search_.build(x, list_);
+    report.stages.search = clock.lap();
     if (pressure_.needsPreviousNumberDensity()) {
         nPrevious_.resize(n);
         numberDensity(list_, *schemes_.kernel, schemes_.reNumberDensity(), nPrevious_); // eq (3)
@@ -47,12 +49,16 @@ typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Di
 
     // 3. collisions, on the candidate pairs at x^k (particles moved < maxCo l0)
     report.collisions = collision_.apply(set, list_, dt);
+    report.stages.explicitStep = clock.lap();
 
     // 4. neighbours at x*, n*, pressure equation
     search_.build(x, list_);
+    report.stages.search += clock.lap();
     numberDensity(list_, *schemes_.kernel, schemes_.reNumberDensity(), set.numberDensity());
     surface_.resize(n);
     report.pressure = pressure_.solve(set, list_, dt, nPrevious_, surface_);
+    report.stages.pressureSolve = report.pressure.solveSeconds;
+    report.stages.pressureAssembly = clock.lap() - report.pressure.solveSeconds;
 
     // 5. correction, eqs (30) and (31)
     carriesPressure_.resize(n);
@@ -70,6 +76,7 @@ typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Di
             x[i] += dt * du;
         }
     }
+    report.stages.correction = clock.lap();
     return report;
 }
 

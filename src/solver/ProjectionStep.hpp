@@ -6,6 +6,7 @@
 #include "neighbourSearch/NeighbourSearch.hpp"
 #include "pressure/PressureEquation.hpp"
 #include "solver/Collision.hpp"
+#include "solver/StageTimes.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -26,6 +27,7 @@ public:
     struct Report {
         typename PressureEquation<Dim>::Result pressure;
         std::size_t collisions = 0;
+        StageTimes stages; // this step's wall clock per stage ("other" left 0)
     };
 
     ProjectionStep(const MpsSchemes<Dim>& schemes, const TransportProperties<Dim>& transport,

@@ -198,6 +198,17 @@ void Simulation<Dim>::writeStatus(Status status, const std::string& reason,
             out << fmt::format("reason: \"{}\"\n", reason);
         }
         out << fmt::format("wallClock: {:.3f}\n", wallClock() - wallClockStart_);
+        out << fmt::format("steps: {}\n", stepsRun_);
+        if (stepsRun_ > 0) {
+            // Mean wall clock per step of each stage [ms] (StageTimes).
+            const auto ms = [this](double seconds) { return 1e3 * seconds / stepsRun_; };
+            const auto& t = stageTimes_;
+            out << fmt::format("millisecondsPerStep: {{search: {:.4g}, explicit: {:.4g}, "
+                               "pressureAssembly: {:.4g}, pressureSolve: {:.4g}, correction: "
+                               "{:.4g}, other: {:.4g}, total: {:.4g}}}\n",
+                               ms(t.search), ms(t.explicitStep), ms(t.pressureAssembly),
+                               ms(t.pressureSolve), ms(t.correction), ms(t.other), ms(t.total()));
+        }
         if (!out) {
             throw Error("cannot write the solver status");
         }
@@ -230,6 +241,14 @@ void Simulation<Dim>::logStep(int step, double dt, double maxSpeed,
 }
 
 template <int Dim>
+void Simulation<Dim>::logStageTimes() const {
+    if (stepsRun_ > 0) {
+        Log::info("time per step {:.3g} ms: {}", 1e3 * stageTimes_.total() / stepsRun_,
+                  stageTimes_.shares());
+    }
+}
+
+template <int Dim>
 int Simulation<Dim>::run() {
     StopSignal::install();
     wallClockStart_ = wallClock();
@@ -257,8 +276,11 @@ int Simulation<Dim>::run() {
             writeStatus(Status::failed, reason, time_);
             return 3;
         }
+        StageClock stepClock;
         const auto report = step_->advance(particles_, stepDt);
         ++step;
+        ++stepsRun_;
+        stageTimes_ += report.stages;
         const double newTime = time_ + stepDt;
         auto& flags = particles_.scalarField("freeSurface");
         for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -285,6 +307,7 @@ int Simulation<Dim>::run() {
                                    "is kept",
                                    time_));
             writeStatus(Status::failed, *failure, newTime);
+            logStageTimes();
             if (functions_) {
                 functions_->flush();
             }
@@ -309,6 +332,7 @@ int Simulation<Dim>::run() {
                 nextWrite = static_cast<double>(++writeIndex) * control_.writeInterval;
             }
         }
+        stageTimes_.other += stepClock.lap() - report.stages.total();
         if (StopSignal::requested()) {
             if (!atWrite) {
                 write(time_, step, dt);
@@ -316,12 +340,14 @@ int Simulation<Dim>::run() {
             Log::info("signal {} received: wrote time {} and stopped", StopSignal::signal(),
                       timeName(time_, control_.writePrecision));
             writeStatus(Status::interrupted, "", time_);
+            logStageTimes();
             return 0;
         }
     }
     writeStatus(Status::completed, "", time_);
     Log::info("end time {} reached in {} steps, {}", control_.endTime, step - startStep_,
               duration(wallClock() - wallClockStart_));
+    logStageTimes();
     return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "pressure/PressureEquation.hpp"
 #include "solver/BlowUpDetector.hpp"
 #include "solver/ProjectionStep.hpp"
+#include "solver/StageTimes.hpp"
 #include "solver/TimeStepControl.hpp"
 
 #include <filesystem>
@@ -36,11 +37,16 @@ public:
     //- Print the resolved settings (every dictionary value and default).
     void logSettings() const;
 
+    //- Wall clock per stage summed over the steps of run(), and the number of those steps.
+    const StageTimes& stageTimes() const { return stageTimes_; }
+    int stepsRun() const { return stepsRun_; }
+
 private:
     void write(double time, int step, double dt);
     void writeStatus(Status status, const std::string& reason, double failureTime) const;
     //- Largest fluid speed, for the Courant limit and the log line.
     double maxFluidSpeed() const;
+    void logStageTimes() const;
     void logStep(int step, double dt, double maxSpeed,
                  const typename ProjectionStep<Dim>::Report& report) const;
 
@@ -63,6 +69,8 @@ private:
     int startStep_ = 0;
     bool haveRestartRecord_ = false; // deltaT_ is the recorded next step of a written time
     double wallClockStart_ = 0.0;
+    StageTimes stageTimes_;
+    int stepsRun_ = 0;
 };
 
 } // namespace mps

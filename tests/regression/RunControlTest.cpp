@@ -98,3 +98,37 @@ TEST(DamBreakRegression, FrontAndPressureAtPointTwoSeconds) {
     EXPECT_NEAR(front, storedFront, 0.02 * storedFront);
     EXPECT_NEAR(maxPressure, storedMaxPressure, 0.10 * storedMaxPressure);
 }
+
+TEST(SolverStatus, RecordsStepsAndStageTimes) {
+    ScratchCase c(test::sourceDir() / "tutorials/damBreak");
+    makeTinyDamBreak(c, "0.02", "0.02");
+    c.generate();
+    Log::setQuiet(true);
+    Simulation<2> simulation({c.dir(), false});
+    ASSERT_EQ(simulation.run(), 0);
+    Log::setQuiet(false);
+
+    const int steps = simulation.stepsRun();
+    ASSERT_GT(steps, 0);
+    const auto& t = simulation.stageTimes();
+    for (const double part :
+         {t.search, t.explicitStep, t.pressureAssembly, t.pressureSolve, t.correction, t.other}) {
+        EXPECT_GE(part, 0.0);
+    }
+    // Every step searches twice and solves once: neither can take zero time.
+    EXPECT_GT(t.search, 0.0);
+    EXPECT_GT(t.pressureSolve, 0.0);
+
+    const auto status = Dictionary::fromFile(c.dir() / "postProcessing/solverStatus/0/status.yaml");
+    EXPECT_EQ(status.get<int>("steps"), steps);
+    const auto perStep = status.subDict("millisecondsPerStep");
+    double sum = 0.0;
+    for (const char* stage :
+         {"search", "explicit", "pressureAssembly", "pressureSolve", "correction", "other"}) {
+        sum += perStep.get<double>(stage);
+    }
+    // The file rounds to four significant digits.
+    EXPECT_NEAR(sum, perStep.get<double>("total"), 1e-3 * perStep.get<double>("total") + 1e-6);
+    EXPECT_NEAR(perStep.get<double>("total"), 1e3 * t.total() / steps,
+                1e-3 * 1e3 * t.total() / steps);
+}

@@ -1,0 +1,272 @@
+// Cost of a time step, stage by stage, on the damBreak tutorial at several resolutions, and the
+// cost of each linear solver on one pressure equation of the same run.
+//
+// For each spacing L/N (L = 0.146 m, the column width) the tutorial's dictionaries are copied to a
+// temporary case, only particleSpacing and the time control are changed (endTime, one write at
+// the end, no function objects), the particles are generated and mpsFoam's Simulation runs in
+// this process. The stage times are the solver's own (StageTimes: search, explicit, PPE
+// assembly, PPE solve, correction, other), summed over all steps and divided by the steps.
+//
+// Then the written end time is the snapshot for the linear solvers: neighbours, n* and the
+// pressure equation of the tutorial's mpsSolution are rebuilt there with each solver in turn
+// (the recorded next time step), started from p = 0 (a warm start from the snapshot's own
+// pressure would already be the answer), best wall clock of three solves.
+//
+// Usage: stepStages [--divisions "20 40 80"] [--endTime 0.1] [--solvers] [--markdown]
+// Prints a Markdown section (bench/run puts it into docs/performance.md).
+
+#include "core/Application.hpp"
+#include "core/Dictionary.hpp"
+#include "core/Log.hpp"
+#include "core/StageClock.hpp"
+#include "generation/GenerateCase.hpp"
+#include "io/TimeName.hpp"
+#include "io/VtuReader.hpp"
+#include "neighbourSearch/NeighbourSearch.hpp"
+#include "operators/NumberDensity.hpp"
+#include "pressure/PressureEquation.hpp"
+#include "solver/Simulation.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/core.h>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double columnWidth = 0.146; // L [m], tutorials/damBreak
+
+std::string readText(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+    std::ofstream(file) << text;
+}
+
+// Replace the value of a top-level "key: value" line (the tutorial's comment after it is kept
+// out of the way by replacing the whole line).
+void setTopLevel(const fs::path& file, const std::string& key, const std::string& value) {
+    const std::regex line("^" + key + ":.*$", std::regex::multiline);
+    const std::string text = readText(file);
+    if (!std::regex_search(text, line)) {
+        throw mps::Error(fmt::format("stepStages: no '{}:' line in {}", key, file.string()));
+    }
+    writeText(file, std::regex_replace(text, line, key + ": " + value));
+}
+
+struct StageRow {
+    int divisions = 0;
+    std::size_t particles = 0;
+    std::size_t fluid = 0;
+    int steps = 0;
+    mps::StageTimes perStep; // seconds per step
+};
+
+struct SolverRow {
+    int divisions = 0;
+    std::string solver;
+    std::size_t unknowns = 0;
+    int iterations = 0;
+    double residual = 0.0;
+    bool converged = false;
+    double seconds = 0.0;
+};
+
+fs::path makeCase(const fs::path& tutorial, int divisions, double endTime) {
+    std::random_device rd;
+    const fs::path dir =
+        fs::temp_directory_path() / fmt::format("mpsStepStages-L{}-{}{}", divisions, rd(), rd());
+    fs::create_directories(dir);
+    for (const char* sub : {"system", "constant"}) {
+        fs::copy(tutorial / sub, dir / sub, fs::copy_options::recursive);
+    }
+    fs::remove(dir / "system/functions.yaml");
+    setTopLevel(dir / "system/mpsSchemes.yaml", "particleSpacing",
+                fmt::format("{:.10g}", columnWidth / divisions));
+    setTopLevel(dir / "system/controlDict.yaml", "endTime", fmt::format("{}", endTime));
+    setTopLevel(dir / "system/controlDict.yaml", "writeInterval", fmt::format("{}", endTime));
+    setTopLevel(dir / "system/controlDict.yaml", "logInterval", "1000000");
+    return dir;
+}
+
+StageRow runCase(const fs::path& dir, int divisions) {
+    mps::Log::setQuiet(true);
+    mps::generateCase({dir, false});
+    mps::Simulation<2> simulation({dir, false});
+    const int code = simulation.run();
+    mps::Log::setQuiet(false);
+    if (code != 0) {
+        throw mps::Error(fmt::format("stepStages: the L/{} run failed (exit code {}); see {}",
+                                     divisions, code, dir.string()));
+    }
+    StageRow row;
+    row.divisions = divisions;
+    row.steps = simulation.stepsRun();
+    const auto& t = simulation.stageTimes();
+    const double s = row.steps > 0 ? 1.0 / row.steps : 0.0;
+    row.perStep = {t.search * s,        t.explicitStep * s, t.pressureAssembly * s,
+                   t.pressureSolve * s, t.correction * s,   t.other * s};
+    return row;
+}
+
+// The next time step recorded with the written time (uniform/time.yaml, key deltaT).
+double recordedDeltaT(const fs::path& timeDir) {
+    const auto record = mps::Dictionary::fromFile(timeDir / "uniform/time.yaml");
+    return record.get<double>("deltaT");
+}
+
+std::vector<SolverRow> solveSnapshot(const fs::path& dir, int divisions, double endTime) {
+    const std::vector<std::pair<std::string, std::string>> solvers{
+        {"jacobi", "{type: jacobi, tolerance: 1.0e-8, maxIter: 200000}"},
+        {"CG", "{type: CG, tolerance: 1.0e-8, maxIter: 200000}"},
+        {"PCG + DIC", "{type: PCG, preconditioner: DIC, tolerance: 1.0e-8, maxIter: 200000}"},
+        {"PCG + IC0 (ICCG)",
+         "{type: PCG, preconditioner: IC0, tolerance: 1.0e-8, maxIter: 200000}"},
+        {"cholmod", "{type: cholmod}"},
+    };
+    mps::Log::setQuiet(true);
+    const auto schemesDict =
+        mps::Dictionary::fromFile(dir / "system/mpsSchemes.yaml", "system/mpsSchemes.yaml");
+    const auto schemes = mps::MpsSchemes<2>::read(schemesDict);
+    const auto transport = mps::TransportProperties<2>::read(dir);
+    const fs::path timeDir = dir / mps::timeName(endTime);
+    const auto snapshot = mps::readVtu<2>(timeDir / "particles.vtu");
+    const double dt = recordedDeltaT(timeDir);
+
+    // The tutorial's pressure settings with the solver swapped: the rest of the file as is.
+    const std::string solution = readText(dir / "system/mpsSolution.yaml");
+    const std::regex solverBlock("\\n  solver:[^]*?(\\n  [a-zA-Z]|$)");
+
+    std::vector<SolverRow> rows;
+    for (const auto& [label, solverMap] : solvers) {
+        std::string text = solution;
+        std::smatch m;
+        if (!std::regex_search(text, m, solverBlock)) {
+            throw mps::Error("stepStages: no 'solver:' block under 'pressure:' in mpsSolution");
+        }
+        const std::string tail = m[1].str();
+        text.replace(m.position(0), m.length(0), "\n  solver: " + solverMap + tail);
+        const auto dict = mps::Dictionary::fromString(text, "mpsSolution (bench)");
+        mps::PressureEquation<2> equation(dict.subDict("pressure"), schemes, transport,
+                                          *schemes.freeSurface);
+        SolverRow row;
+        row.divisions = divisions;
+        row.solver = label;
+        row.seconds = std::numeric_limits<double>::infinity();
+        for (int repeat = 0; repeat < 3; ++repeat) {
+            auto set = snapshot;
+            mps::NeighbourSearch<2> search(schemes.reLargest());
+            mps::NeighbourList list;
+            search.build(set.positions(), list);
+            mps::numberDensity(list, *schemes.kernel, schemes.reNumberDensity(),
+                               set.numberDensity());
+            const std::vector<double> nPrevious(set.numberDensity().begin(),
+                                                set.numberDensity().end());
+            std::fill(set.pressure().begin(), set.pressure().end(), 0.0);
+            std::vector<std::uint8_t> surface(set.size());
+            const auto result = equation.solve(set, list, dt, nPrevious, surface);
+            row.seconds = std::min(row.seconds, result.solveSeconds);
+            row.unknowns = result.unknowns;
+            row.iterations = result.performance.iterations;
+            row.residual = result.performance.finalResidual;
+            row.converged = result.performance.converged;
+        }
+        rows.push_back(row);
+    }
+    mps::Log::setQuiet(false);
+    return rows;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<int> divisions{20, 40, 80};
+    double endTime = 0.1;
+    bool keep = false;
+    for (int k = 1; k < argc; ++k) {
+        const std::string arg = argv[k];
+        if (arg == "--divisions" && k + 1 < argc) {
+            divisions.clear();
+            std::istringstream list(argv[++k]);
+            for (int n = 0; list >> n;) {
+                divisions.push_back(n);
+            }
+        } else if (arg == "--endTime" && k + 1 < argc) {
+            endTime = std::atof(argv[++k]);
+        } else if (arg == "--keep") {
+            keep = true;
+        } else {
+            std::cerr << "usage: stepStages [--divisions \"20 40 80\"] [--endTime 0.1] [--keep]\n";
+            return 1;
+        }
+    }
+    const fs::path tutorial = fs::path(MPS_SOURCE_DIR) / "tutorials/damBreak";
+    try {
+        std::vector<StageRow> stages;
+        std::vector<SolverRow> solves;
+        for (const int n : divisions) {
+            std::cerr << fmt::format("stepStages: L/{} to t = {} s\n", n, endTime);
+            const fs::path dir = makeCase(tutorial, n, endTime);
+            StageRow row = runCase(dir, n);
+            const auto snapshot = mps::readVtu<2>(dir / mps::timeName(endTime) / "particles.vtu");
+            row.particles = snapshot.size();
+            row.fluid = static_cast<std::size_t>(std::count(
+                snapshot.kinds().begin(), snapshot.kinds().end(), mps::ParticleKind::fluid));
+            stages.push_back(row);
+            std::cerr << fmt::format("stepStages: L/{}: linear solvers at t = {} s\n", n, endTime);
+            for (auto& s : solveSnapshot(dir, n, endTime)) {
+                solves.push_back(s);
+            }
+            if (!keep) {
+                fs::remove_all(dir);
+            }
+        }
+
+        std::cout << fmt::format(
+            "Dam break (tutorials/damBreak settings), 0 to {} s, one core.\n\n", endTime);
+        std::cout << "| spacing | particles (fluid) | steps | ms/step | search | explicit | "
+                     "PPE assembly | PPE solve | correction | other |\n";
+        std::cout << "|---|---|---|---|---|---|---|---|---|---|\n";
+        for (const auto& r : stages) {
+            const auto& t = r.perStep;
+            const double total = t.total();
+            const auto cell = [total](double part) {
+                return fmt::format("{:.3g} ({:.0f}%)", 1e3 * part, 100.0 * part / total);
+            };
+            std::cout << fmt::format(
+                "| L/{} | {} ({}) | {} | {:.3g} | {} | {} | {} | {} | {} | {} |\n", r.divisions,
+                r.particles, r.fluid, r.steps, 1e3 * total, cell(t.search), cell(t.explicitStep),
+                cell(t.pressureAssembly), cell(t.pressureSolve), cell(t.correction), cell(t.other));
+        }
+        std::cout << fmt::format("\nOne pressure equation at t = {} s (the run's own matrix and "
+                                 "source; p = 0 start; tolerance 1e-8 on ||b - Ax||/||b||; best "
+                                 "of 3):\n\n",
+                                 endTime);
+        std::cout << "| spacing | solver | unknowns | iterations | final residual | converged | "
+                     "ms/solve |\n";
+        std::cout << "|---|---|---|---|---|---|---|\n";
+        for (const auto& s : solves) {
+            std::cout << fmt::format("| L/{} | {} | {} | {} | {:.2e} | {} | {:.3g} |\n",
+                                     s.divisions, s.solver, s.unknowns, s.iterations, s.residual,
+                                     s.converged ? "yes" : "**no**", 1e3 * s.seconds);
+        }
+    } catch (const std::exception& e) {
+        std::cerr << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}

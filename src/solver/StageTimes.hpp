@@ -1,0 +1,35 @@
+#pragma once
+
+#include "core/StageClock.hpp"
+
+#include <string>
+
+namespace mps {
+
+//- Wall-clock seconds spent in each stage of the time step (ProjectionStep), summed over steps.
+//  "other" is what the run loop adds around the step: blow-up checks, function objects, writes.
+struct StageTimes {
+    double search = 0.0;           // both neighbour-list builds (x^k and x*)
+    double explicitStep = 0.0;     // closure, viscosity + gravity predictor, collisions, n^k
+    double pressureAssembly = 0.0; // n*, free surface, source, matrix, enclosed clusters
+    double pressureSolve = 0.0;    // the linear solver
+    double correction = 0.0;       // pressure gradient and the velocity/position correction
+    double other = 0.0;
+
+    double total() const {
+        return search + explicitStep + pressureAssembly + pressureSolve + correction + other;
+    }
+    StageTimes& operator+=(const StageTimes& more) {
+        search += more.search;
+        explicitStep += more.explicitStep;
+        pressureAssembly += more.pressureAssembly;
+        pressureSolve += more.pressureSolve;
+        correction += more.correction;
+        other += more.other;
+        return *this;
+    }
+    //- "search 21% | explicit 6% | ..." for the log.
+    std::string shares() const;
+};
+
+} // namespace mps
