@@ -1,5 +1,6 @@
 #include "functionObjects/FunctionObjectList.hpp"
 
+#include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "functionObjects/CsvFile.hpp"
 
@@ -58,6 +59,48 @@ void FunctionObjectList<Dim>::execute(const ParticleSet<Dim>& set, double time, 
             e.object->execute(set, time);
         }
     }
+}
+
+template <int Dim>
+void FunctionObjectList<Dim>::executeAll(const ParticleSet<Dim>& set, double time) {
+    for (auto& e : entries_) {
+        e.object->execute(set, time);
+    }
+}
+
+template <int Dim>
+void FunctionObjectList<Dim>::keepOnly(const std::vector<std::string>& names) {
+    std::vector<Entry> kept;
+    for (const auto& name : names) {
+        const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) {
+            return e.object && e.object->name() == name;
+        });
+        if (it == entries_.end()) {
+            const auto all = this->names();
+            std::string list;
+            for (const auto& n : all) {
+                list += (list.empty() ? "" : ", ") + n;
+            }
+            throw Error(fmt::format("no enabled function object '{}' in system/functions.yaml "
+                                    "(enabled entries: {})",
+                                    name, list.empty() ? "none" : list));
+        }
+        kept.push_back(std::move(*it));
+        entries_.erase(it);
+    }
+    entries_ = std::move(kept);
+}
+
+template <int Dim>
+void FunctionObjectList<Dim>::append(FunctionObjectList&& more) {
+    for (auto& e : more.entries_) {
+        const auto taken = names();
+        if (std::find(taken.begin(), taken.end(), e.object->name()) != taken.end()) {
+            throw Error(fmt::format("function object name '{}' is used twice", e.object->name()));
+        }
+        entries_.push_back(std::move(e));
+    }
+    more.entries_.clear();
 }
 
 template <int Dim>

@@ -37,7 +37,16 @@ public:
 
     //- Run the enabled objects due at `step` (step 0 is the start time; step >= 0).
     void execute(const ParticleSet<Dim>& set, double time, std::int64_t step);
+    //- Run every enabled object, whatever its executeInterval (post-processing: one call per
+    //  written time).
+    void executeAll(const ParticleSet<Dim>& set, double time);
     void flush();
+
+    //- Keep only the enabled entries with these names (in the given order); an error lists the
+    //  entries there are when a name is not one of them.
+    void keepOnly(const std::vector<std::string>& names);
+    //- Move the entries of `more` behind these; an error if a name is taken.
+    void append(FunctionObjectList&& more);
 
     //- Union of the enabled objects' requiredFields(), sorted, without duplicates.
     std::vector<std::string> requiredFields() const;

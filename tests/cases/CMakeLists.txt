@@ -1,16 +1,27 @@
-# Bad-input tests: each folder of badInput/ breaks a copy of a tutorial (script `break`) and lists
-# in `expect` what the error message must contain. The application must fail, say so clearly, and
-# write nothing.
-file(GLOB MPS_BAD_CASES LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/badInput/*)
-foreach(casedef IN LISTS MPS_BAD_CASES)
-    if(IS_DIRECTORY ${casedef})
-        get_filename_component(name ${casedef} NAME)
-        add_test(NAME badInput.mpsGenerateParticles.${name}
-            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkBadInput
-                    $<TARGET_FILE:mpsGenerateParticles>
-                    ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${casedef})
+# Bad-input tests: each folder of <folder>/ breaks a copy of the damBreak tutorial (script
+# `break`), may give the application extra arguments (`args`, one per line) and lists in `expect`
+# what the error message must contain. The application must fail, say so clearly, and write
+# nothing. With a generator, the tutorial is generated before it is broken (the solver and the
+# post-processor need particles to start from).
+function(mps_bad_input_tests folder app)
+    file(GLOB cases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*)
+    set(generator "")
+    if(ARGC GREATER 2)
+        set(generator $<TARGET_FILE:${ARGV2}>)
     endif()
-endforeach()
+    foreach(casedef IN LISTS cases)
+        if(IS_DIRECTORY ${casedef})
+            get_filename_component(name ${casedef} NAME)
+            add_test(NAME badInput.${app}.${name}
+                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkBadInput $<TARGET_FILE:${app}>
+                        ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${casedef} ${generator})
+        endif()
+    endforeach()
+endfunction()
+
+mps_bad_input_tests(badInput mpsGenerateParticles)
+mps_bad_input_tests(badInputSolver mpsFoam mpsGenerateParticles)
+mps_bad_input_tests(badInputPostProcess mpsPostProcess mpsGenerateParticles)
 
 # The default tutorial generates, and ParaView's collection lists time 0.
 add_test(NAME tutorial.damBreak.generate
@@ -20,20 +31,6 @@ add_test(NAME tutorial.damBreak.generate
 # The dam-break validation script: exact errors of synthetic surge fronts, and a PNG plot.
 add_test(NAME tutorial.damBreak.compareFront
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkCompareFront ${PROJECT_SOURCE_DIR}/tutorials/damBreak)
-
-# Bad input to the solver: the tutorial is generated first, then broken; mpsFoam must fail before
-# it writes anything.
-file(GLOB MPS_BAD_SOLVER_CASES LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/badInputSolver/*)
-foreach(casedef IN LISTS MPS_BAD_SOLVER_CASES)
-    if(IS_DIRECTORY ${casedef})
-        get_filename_component(name ${casedef} NAME)
-        add_test(NAME badInput.mpsFoam.${name}
-            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkBadInput
-                    $<TARGET_FILE:mpsFoam>
-                    ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${casedef}
-                    $<TARGET_FILE:mpsGenerateParticles>)
-    endif()
-endforeach()
 
 # SIGTERM stops a run cleanly with its state written.
 add_test(NAME solver.stopOnSignal
