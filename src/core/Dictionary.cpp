@@ -447,6 +447,46 @@ int Dictionary::getIntOrDefault(const std::string& key, int defaultValue,
     return getInt(key, range);
 }
 
+std::vector<std::string> Dictionary::getYamlList(const std::string& key) const {
+    const YAML::Node node = required(key);
+    if (!node.IsSequence()) {
+        fail(key, fmt::format("expected a list, got {}", describeNode(node)));
+    }
+    std::vector<std::string> items;
+    std::string echoed;
+    for (std::size_t k = 0; k < node.size(); ++k) {
+        if (node[k].IsScalar()) {
+            items.push_back(node[k].Scalar());
+        } else {
+            YAML::Emitter out;
+            out << YAML::Flow << node[k];
+            items.push_back(out.c_str());
+        }
+        echoed += (k ? ", " : "") + items.back();
+    }
+    markRead(key, "[" + echoed + "]", false);
+    // The items are taken whole (their keys are someone else's to check): mark every key below
+    // them as known, along the paths checkUnknownKeys walks.
+    std::function<void(const YAML::Node&, const std::string&)> markAll =
+        [&](const YAML::Node& item, const std::string& path) {
+            if (item.IsMap()) {
+                for (const auto& kv : item) {
+                    const std::string sub = path + "." + kv.first.Scalar();
+                    shared_->known.insert(sub);
+                    markAll(kv.second, sub);
+                }
+            } else if (item.IsSequence()) {
+                for (std::size_t k = 0; k < item.size(); ++k) {
+                    markAll(item[k], fmt::format("{}[{}]", path, k));
+                }
+            }
+        };
+    for (std::size_t k = 0; k < node.size(); ++k) {
+        markAll(node[k], fmt::format("{}[{}]", childPath(key), k));
+    }
+    return items;
+}
+
 std::string Dictionary::readString(const std::string& key) const {
     const YAML::Node node = required(key);
     auto c = convertScalar<std::string>(node);

@@ -86,6 +86,10 @@ public:
     double getOrDefault(const std::string& key, double defaultValue, const Range& range) const;
     int getIntOrDefault(const std::string& key, int defaultValue, const Range& range) const;
 
+    //- A list whose items may be anything YAML holds (scalars, lists, maps), each returned as
+    //  YAML text: scalars as written ("KF5", "0.0073"), others in flow style ("{type: PCG}").
+    std::vector<std::string> getYamlList(const std::string& key) const;
+
     //- A string that must be one of the accepted values (error lists them).
     std::string getChoice(const std::string& key, std::span<const std::string> accepted) const;
     std::string getChoiceOrDefault(const std::string& key, std::span<const std::string> accepted,

@@ -22,6 +22,7 @@ endfunction()
 mps_bad_input_tests(badInput mpsGenerateParticles)
 mps_bad_input_tests(badInputSolver mpsFoam mpsGenerateParticles)
 mps_bad_input_tests(badInputPostProcess mpsPostProcess mpsGenerateParticles)
+mps_bad_input_tests(badInputStudy mpsStudy)
 
 # The default tutorial generates, and ParaView's collection lists time 0.
 add_test(NAME tutorial.damBreak.generate
@@ -36,3 +37,8 @@ add_test(NAME tutorial.damBreak.compareFront
 add_test(NAME solver.stopOnSignal
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkSignal $<TARGET_FILE:mpsFoam>
             $<TARGET_FILE:mpsGenerateParticles> ${PROJECT_SOURCE_DIR}/tutorials/damBreak)
+
+# mpsStudy: a two-run sweep, reruns that skip finished runs, and an interrupted study.
+add_test(NAME study.tinySweep
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkStudy $<TARGET_FILE:mpsStudy>
+            ${PROJECT_SOURCE_DIR}/tutorials/damBreak)

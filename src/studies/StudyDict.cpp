@@ -1,0 +1,111 @@
+#include "studies/StudyDict.hpp"
+
+#include "core/Error.hpp"
+#include "functionObjects/CsvFile.hpp"
+
+#include <algorithm>
+#include <fmt/core.h>
+#include <regex>
+#include <sstream>
+
+namespace mps {
+
+namespace {
+
+void checkPattern(const Dictionary& dict, const std::string& key, const std::string& pattern) {
+    try {
+        const std::regex re(pattern);
+        if (re.mark_count() < 1) {
+            dict.fail(key, "the pattern needs a group '( )' around the value");
+        }
+    } catch (const std::regex_error& e) {
+        dict.fail(key, fmt::format("not a regular expression: {}", e.what()));
+    }
+}
+
+} // namespace
+
+StudyDict StudyDict::read(const Dictionary& dict) {
+    StudyDict s;
+    s.name = dict.get<std::string>("name");
+    if (!CsvFile::isPlainName(s.name)) {
+        dict.fail("name", "letters, digits, '_' or '-' (it names the folder study/<name>/)");
+    }
+    const Dictionary parameters = dict.subDict("parameters");
+    for (const auto& key : parameters.keys()) {
+        auto values = parameters.getYamlList(key);
+        if (values.empty()) {
+            parameters.fail(key, "give at least one value");
+        }
+        if (key.find('.') == std::string::npos) {
+            parameters.fail(key, "a case key is '<dictionary>.<key>', e.g. 'mpsSchemes.kernel'");
+        }
+        s.parameters.push_back({key, std::move(values)});
+    }
+    if (s.parameters.empty()) {
+        dict.fail("parameters", "give at least one swept key");
+    }
+    s.parallel = dict.getIntOrDefault("parallel", 2, Range{1.0, 64.0, true, true});
+    s.commands = dict.getOrDefault<std::vector<std::string>>("commands",
+                                                             {"mpsGenerateParticles", "mpsFoam"});
+    if (s.commands.empty()) {
+        dict.fail("commands", "give at least one command");
+    }
+    const Dictionary metrics = dict.subDictOrEmpty("metrics");
+    for (const auto& name : metrics.keys()) {
+        if (!CsvFile::isPlainName(name)) {
+            metrics.fail(name, "a metric's name is a column name: letters, digits, '_' or '-'");
+        }
+        const Dictionary m = metrics.subDict(name);
+        StudyMetric metric{name, m.get<std::string>("command"), m.get<std::string>("pattern")};
+        checkPattern(m, "pattern", metric.pattern);
+        s.metrics.push_back(std::move(metric));
+    }
+    if (s.metrics.empty()) {
+        s.pareto.clear();
+        if (dict.found("pareto")) {
+            dict.fail("pareto", "there are no metrics to plot");
+        }
+    } else {
+        std::vector<std::string> names;
+        for (const auto& m : s.metrics) {
+            names.push_back(m.name);
+        }
+        s.pareto = dict.getChoiceOrDefault("pareto", names, names.front());
+    }
+    return s;
+}
+
+void StudyDict::override(const std::vector<std::string>& sets) {
+    for (const auto& set : sets) {
+        const auto equals = set.find('=');
+        if (equals == std::string::npos || equals == 0 || equals + 1 == set.size()) {
+            throw Error(fmt::format("-set '{}': expected key=value[,value...], e.g. "
+                                    "mpsSchemes.kernel=KF1,KF5",
+                                    set));
+        }
+        StudyParameter parameter{set.substr(0, equals), {}};
+        std::stringstream values(set.substr(equals + 1));
+        for (std::string v; std::getline(values, v, ',');) {
+            if (v.empty()) {
+                throw Error(fmt::format("-set '{}': empty value", set));
+            }
+            parameter.values.push_back(v);
+        }
+        if (parameter.key.find('.') == std::string::npos) {
+            throw Error(fmt::format("-set '{}': a case key is '<dictionary>.<key>', e.g. "
+                                    "'mpsSchemes.kernel'",
+                                    set));
+        }
+        const auto it =
+            std::find_if(parameters.begin(), parameters.end(),
+                         [&](const StudyParameter& p) { return p.key == parameter.key; });
+        if (it != parameters.end()) {
+            *it = std::move(parameter);
+        } else {
+            parameters.push_back(std::move(parameter));
+        }
+    }
+}
+
+} // namespace mps
