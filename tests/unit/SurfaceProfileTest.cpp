@@ -47,6 +47,13 @@ std::vector<std::size_t> inOriginalOrder(const SurfacePolylines::Polyline& line,
     return out;
 }
 
+FunctionObjectContext contextIn(const ScopedTempDir& dir) {
+    FunctionObjectContext context;
+    context.caseDir = dir.path();
+    context.particleSpacing = l0;
+    return context;
+}
+
 } // namespace
 
 TEST(SurfacePolylines, FlatSurfaceIsOneOpenLineFromItsLeftEnd) {
@@ -147,9 +154,7 @@ TEST(SurfacePolylines, EmptyInputAndBadLinkDistance) {
 
 TEST(FreeSurfaceProfile, WritesSummaryProfilesAtTheIntervalAndTheVtpSeries) {
     ScopedTempDir dir;
-    FunctionObjectContext context;
-    context.caseDir = dir.path();
-    context.particleSpacing = l0;
+    const FunctionObjectContext context = contextIn(dir);
     const auto dict = Dictionary::fromString("interval: 0.05\n", "functions.yaml");
     FreeSurfaceProfile profile("surface", dict, context);
     dict.checkUnknownKeys();
@@ -221,9 +226,7 @@ TEST(VtpPolylines, ClosedAndOpenLinesRoundTrip) {
 
 TEST(FreeSurfaceProfile, BadKeysAndMissingFlags) {
     ScopedTempDir dir;
-    FunctionObjectContext context;
-    context.caseDir = dir.path();
-    context.particleSpacing = l0;
+    const FunctionObjectContext context = contextIn(dir);
     const auto bad = Dictionary::fromString("linkDistance: -1\n", "functions.yaml");
     EXPECT_THROW(FreeSurfaceProfile("s", bad, context), Error);
     const auto typo = Dictionary::fromString("intervall: 0.1\n", "functions.yaml");
