@@ -29,8 +29,11 @@ FunctionObjectList<Dim>::FunctionObjectList(const Dictionary& functionsDict,
         const int interval = dict.getIntOrDefault("executeInterval", 1, Range::atLeast(1));
         // Built even when disabled, so its keys are read and checked like the others.
         auto object = model.factory(name, dict, context);
+        auto plot = CsvPlot::read(dict, context.caseDir, name);
         if (enabled) {
-            entries_.push_back({std::move(object), interval});
+            entries_.push_back(
+                {std::move(object), interval, std::move(plot),
+                 CsvFile::postProcessingPath(context.caseDir, context.startTime, name)});
         }
     }
 }
@@ -65,6 +68,22 @@ template <int Dim>
 void FunctionObjectList<Dim>::executeAll(const ParticleSet<Dim>& set, double time) {
     for (auto& e : entries_) {
         e.object->execute(set, time);
+    }
+}
+
+template <int Dim>
+void FunctionObjectList<Dim>::plot() {
+    flush();
+    for (auto& e : entries_) {
+        if (!e.plot) {
+            continue;
+        }
+        if (const auto reason = e.plot->draw(e.table)) {
+            Log::warning("function object '{}': no plot: {}", e.object->name(), *reason);
+        } else {
+            Log::info("function object '{}': plotted {}", e.object->name(),
+                      std::filesystem::path(e.table).replace_extension(".png").string());
+        }
     }
 }
 

@@ -1,9 +1,12 @@
 #pragma once
 
+#include "functionObjects/CsvPlot.hpp"
 #include "functionObjects/FunctionObject.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,9 @@ public:
     //  written time).
     void executeAll(const ParticleSet<Dim>& set, double time);
     void flush();
+    //- Flush, then draw the PNG of every entry with a `plot` key (CsvPlot); a plot that cannot
+    //  be drawn (no gnuplot, no rows) is a warning. Called at the end of a run.
+    void plot();
 
     //- Keep only the enabled entries with these names (in the given order); an error lists the
     //  entries there are when a name is not one of them.
@@ -60,6 +66,8 @@ private:
     struct Entry {
         std::unique_ptr<FunctionObject<Dim>> object;
         std::int64_t executeInterval = 1;
+        std::optional<CsvPlot> plot;
+        std::filesystem::path table; // the object's CSV (postProcessing/<name>/<start>/)
     };
     std::vector<Entry> entries_;
 };

@@ -309,7 +309,7 @@ int Simulation<Dim>::run() {
             writeStatus(Status::failed, *failure, newTime);
             logStageTimes();
             if (functions_) {
-                functions_->flush();
+                functions_->plot();
             }
             return 3;
         }
@@ -341,8 +341,14 @@ int Simulation<Dim>::run() {
                       timeName(time_, control_.writePrecision));
             writeStatus(Status::interrupted, "", time_);
             logStageTimes();
+            if (functions_) {
+                functions_->plot();
+            }
             return 0;
         }
+    }
+    if (functions_) {
+        functions_->plot();
     }
     writeStatus(Status::completed, "", time_);
     Log::info("end time {} reached in {} steps, {}", control_.endTime, step - startStep_,

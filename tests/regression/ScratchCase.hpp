@@ -25,9 +25,11 @@ public:
         dir_ = std::filesystem::temp_directory_path() /
                ("mpsRegression-" + std::to_string(rd()) + "-" + std::to_string(rd()));
         std::filesystem::create_directories(dir_);
-        for (const char* sub : {"system", "constant"}) {
-            std::filesystem::copy(source / sub, dir_ / sub,
-                                  std::filesystem::copy_options::recursive);
+        for (const char* sub : {"system", "constant", "validation"}) {
+            if (std::filesystem::exists(source / sub)) { // validation: reference data of plots
+                std::filesystem::copy(source / sub, dir_ / sub,
+                                      std::filesystem::copy_options::recursive);
+            }
         }
     }
     ~ScratchCase() {
