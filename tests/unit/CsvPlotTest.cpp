@@ -8,6 +8,7 @@
 #include "core/Error.hpp"
 
 using namespace mps;
+using mps::test::errorOf;
 using mps::test::readText;
 using mps::test::ScopedTempDir;
 using mps::test::writeText;
@@ -19,15 +20,6 @@ std::optional<CsvPlot> readPlot(const std::string& text, const std::filesystem::
     auto plot = CsvPlot::read(dict, caseDir, "front");
     dict.checkUnknownKeys();
     return plot;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
 }
 
 } // namespace

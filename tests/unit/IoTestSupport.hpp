@@ -1,9 +1,12 @@
 #pragma once
 
+#include "core/Error.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
 #include <sstream>
 #include <string>
@@ -11,6 +14,16 @@
 #include <vector>
 
 namespace mps::test {
+
+//- The message of the mps::Error that f throws, or "" when it throws none.
+inline std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
 
 //- A fresh, empty directory for one test, removed with everything in it at the end.
 class ScopedTempDir {

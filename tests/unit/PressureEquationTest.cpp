@@ -1,5 +1,6 @@
 #include "pressure/PressureEquation.hpp"
 
+#include "IoTestSupport.hpp"
 #include "PressureTestSupport.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
@@ -67,15 +68,6 @@ void scaleFluid(ParticleSet<Dim>& set, const Vector<Dim>& centre, double s) {
 
 Vector<2> centreOf(int n) {
     return Vector<2>(0.23, 0.41) + 0.5 * n * spacing * Vector<2>::Ones();
-}
-
-std::string captureError(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
 }
 
 } // namespace
@@ -374,7 +366,7 @@ TEST(PressureEquation, SolverFromTheDictionary) {
     EXPECT_EQ(equation.solve(set, list, 1e-3, {}, surface).performance.solver, "LDLT (test)");
     // Without an injected solver the `solver` dictionary is required.
     const auto empty = Dictionary::fromString("pressure: {}\n", "system/mpsSolution.yaml");
-    const auto message = captureError([&] {
+    const auto message = mps::test::errorOf([&] {
         PressureEquation<2>(empty.subDict("pressure"), s.schemes, s.transport, *s.freeSurface);
     });
     EXPECT_NE(message.find("solver"), std::string::npos) << message;
@@ -382,7 +374,9 @@ TEST(PressureEquation, SolverFromTheDictionary) {
 
 TEST(PressureEquation, BadInput) {
     auto s = setup2();
-    auto errorOf = [&](const std::string& text) { return captureError([&] { s.equation(text); }); };
+    auto errorOf = [&](const std::string& text) {
+        return mps::test::errorOf([&] { s.equation(text); });
+    };
     const auto unknownKey = errorOf("sorce: numberDensity\n");
     EXPECT_NE(unknownKey.find("unknown key 'pressure.sorce'"), std::string::npos) << unknownKey;
     EXPECT_NE(unknownKey.find("did you mean 'source'"), std::string::npos) << unknownKey;

@@ -13,18 +13,10 @@
 #include <fstream>
 
 using namespace mps;
+using mps::test::errorOf;
 using mps::test::ScopedTempDir;
 
 namespace {
-
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
 
 StudyDict readStudy(const std::string& text) {
     const auto dict = Dictionary::fromString(text, "system/studyDict.yaml");
