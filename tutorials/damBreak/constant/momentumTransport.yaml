@@ -1,4 +1,7 @@
 # constant/momentumTransport.yaml -- the viscous closure of eq (22).
 #   inviscid   no viscous term
 #   constant   constant kinematic viscosity: nu of transportProperties, or `nu` given here
+#   mixingLength  Prandtl's mixing length, eqs (9)-(10): nu_t = kappa u* z (1 - z/H)
+#              (keys kappa 0.41, roughnessHeight 3e-4 m, viscosityMean arithmetic|harmonic;
+#              docs/numerics.md "Mixing length")
 model: constant

@@ -1,0 +1,102 @@
+#include "momentumTransport/MixingLengthModel.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace mps {
+
+namespace {
+
+const std::array<std::string, 2> means{"arithmetic", "harmonic"};
+
+} // namespace
+
+template <int Dim>
+MixingLengthModel<Dim>::MixingLengthModel(const Dictionary& dict,
+                                          const MomentumTransportContext<Dim>& ctx)
+    : ctx_(ctx), kappa_(dict.getOrDefault("kappa", 0.41, Range::positive())),
+      // z0 = ks / 30: Nikuradse's rough-wall log law (Schlichting, Boundary-Layer Theory)
+      z0_(dict.getOrDefault("roughnessHeight", 3.0e-4, Range::positive()) / 30.0),
+      mean_(viscosityMeanFromName(dict.getChoiceOrDefault("viscosityMean", means, "arithmetic"))),
+      columns_(ctx.schemes.particleSpacing) {}
+
+template <int Dim>
+void MixingLengthModel<Dim>::allocateFields(ParticleSet<Dim>& set) const {
+    set.addScalarField(nutField);
+}
+
+template <int Dim>
+void MixingLengthModel<Dim>::correct(ParticleSet<Dim>& set, const NeighbourList&, double) {
+    columns_.update(set);
+    const auto& z = columns_.heightAboveBed();
+    const auto& depth = columns_.depth();
+    auto& nut = set.scalarField(nutField);
+    const auto& u = set.velocities();
+    const double floor = std::numbers::e * z0_;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (std::isnan(z[i]) || !(depth[i] > 0.0)) {
+            nut[i] = 0.0;
+            continue;
+        }
+        // log law at the particle: u = (u* / kappa) ln(z / z0)
+        const double uStar = kappa_ * u[i].norm() / std::log(std::max(z[i], floor) / z0_);
+        // eq (10): nu_t = kappa u* z (1 - z / H)
+        nut[i] = std::max(0.0, kappa_ * uStar * z[i] * (1.0 - z[i] / depth[i]));
+    }
+}
+
+template <int Dim>
+void MixingLengthModel<Dim>::addViscousAcceleration(const ParticleSet<Dim>& set,
+                                                    const NeighbourList& list,
+                                                    std::span<Vector<Dim>> acc) const {
+    const auto& nut = set.scalarField(nutField);
+    const double nu = ctx_.transport.nu;
+    nuEffective_.resize(set.size());
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        nuEffective_[i] = nu + nut[i]; // nut is 0 on walls and dummies
+    }
+    viscous_.resize(set.size());
+    const auto& schemes = ctx_.schemes;
+    // eq (22) with nu + nu_t per particle (ViscousLaplacian)
+    viscousLaplacian<Dim>(list, *schemes.kernel, schemes.reLaplacian(), ctx_.laplacianReference,
+                          nuEffective_, mean_, set.velocities(), viscous_);
+    const auto& kinds = set.kinds();
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (kinds[i] == ParticleKind::fluid) {
+            acc[i] += viscous_[i];
+        }
+    }
+}
+
+template <int Dim>
+double MixingLengthModel<Dim>::maxViscosity(const ParticleSet<Dim>& set) const {
+    const auto& nut = set.scalarField(nutField);
+    const double top = nut.empty() ? 0.0 : *std::max_element(nut.begin(), nut.end());
+    return ctx_.transport.nu + top;
+}
+
+template class MixingLengthModel<2>;
+template class MixingLengthModel<3>;
+
+namespace {
+
+template <int Dim>
+std::unique_ptr<MomentumTransportModel<Dim>>
+makeMixingLength(const Dictionary& dict, const MomentumTransportContext<Dim>& ctx) {
+    return std::make_unique<MixingLengthModel<Dim>>(dict, ctx);
+}
+
+constexpr const char* mixingLengthDescription =
+    "Prandtl mixing length, eqs (9)-(10): nu_t = kappa u* z (1 - z/H), log-law u*";
+
+RegisterModel<MomentumTransportModel<2>::Registry> mixingLength2{
+    {"mixingLength", {"prandtl"}, mixingLengthDescription, makeMixingLength<2>}};
+RegisterModel<MomentumTransportModel<3>::Registry> mixingLength3{
+    {"mixingLength", {"prandtl"}, mixingLengthDescription, makeMixingLength<3>}};
+
+} // namespace
+
+} // namespace mps
