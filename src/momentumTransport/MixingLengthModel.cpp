@@ -17,11 +17,12 @@ const std::array<std::string, 2> means{"arithmetic", "harmonic"};
 template <int Dim>
 MixingLengthModel<Dim>::MixingLengthModel(const Dictionary& dict,
                                           const MomentumTransportContext<Dim>& ctx)
-    : ctx_(ctx), kappa_(dict.getOrDefault("kappa", 0.41, Range::positive())),
+    : kappa_(dict.getOrDefault("kappa", 0.41, Range::positive())),
       // z0 = ks / 30: Nikuradse's rough-wall log law (Schlichting, Boundary-Layer Theory)
       z0_(dict.getOrDefault("roughnessHeight", 3.0e-4, Range::positive()) / 30.0),
-      mean_(viscosityMeanFromName(dict.getChoiceOrDefault("viscosityMean", means, "arithmetic"))),
-      columns_(ctx.schemes.particleSpacing) {}
+      columns_(ctx.schemes.particleSpacing),
+      viscousTerm_(ctx, viscosityMeanFromName(
+                            dict.getChoiceOrDefault("viscosityMean", means, "arithmetic"))) {}
 
 template <int Dim>
 void MixingLengthModel<Dim>::allocateFields(ParticleSet<Dim>& set) const {
@@ -52,30 +53,12 @@ template <int Dim>
 void MixingLengthModel<Dim>::addViscousAcceleration(const ParticleSet<Dim>& set,
                                                     const NeighbourList& list,
                                                     std::span<Vector<Dim>> acc) const {
-    const auto& nut = set.scalarField(nutField);
-    const double nu = ctx_.transport.nu;
-    nuEffective_.resize(set.size());
-    for (std::size_t i = 0; i < set.size(); ++i) {
-        nuEffective_[i] = nu + nut[i]; // nut is 0 on walls and dummies
-    }
-    viscous_.resize(set.size());
-    const auto& schemes = ctx_.schemes;
-    // eq (22) with nu + nu_t per particle (ViscousLaplacian)
-    viscousLaplacian<Dim>(list, *schemes.kernel, schemes.reLaplacian(), ctx_.laplacianReference,
-                          nuEffective_, mean_, set.velocities(), viscous_);
-    const auto& kinds = set.kinds();
-    for (std::size_t i = 0; i < set.size(); ++i) {
-        if (kinds[i] == ParticleKind::fluid) {
-            acc[i] += viscous_[i];
-        }
-    }
+    viscousTerm_.add(set, list, nutField, acc);
 }
 
 template <int Dim>
 double MixingLengthModel<Dim>::maxViscosity(const ParticleSet<Dim>& set) const {
-    const auto& nut = set.scalarField(nutField);
-    const double top = nut.empty() ? 0.0 : *std::max_element(nut.begin(), nut.end());
-    return ctx_.transport.nu + top;
+    return viscousTerm_.maxViscosity(set, nutField);
 }
 
 template class MixingLengthModel<2>;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "momentumTransport/EddyViscosityTerm.hpp"
 #include "momentumTransport/MomentumTransportModel.hpp"
 #include "momentumTransport/WaterColumns.hpp"
 #include "operators/ViscousLaplacian.hpp"
@@ -37,13 +38,10 @@ public:
     double z0() const { return z0_; }
 
 private:
-    MomentumTransportContext<Dim> ctx_;
     double kappa_;
     double z0_;
-    ViscosityMean mean_;
     WaterColumns<Dim> columns_;
-    mutable std::vector<double> nuEffective_;
-    mutable std::vector<Vector<Dim>> viscous_;
+    EddyViscosityTerm<Dim> viscousTerm_;
 };
 
 } // namespace mps

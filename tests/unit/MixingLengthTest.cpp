@@ -2,6 +2,7 @@
 // eq (10) on a prescribed log-law shear flow, the viscous term with nu + nu_t, and what a
 // closure allocates.
 
+#include "ClosureTestSupport.hpp"
 #include "IoTestSupport.hpp"
 #include "case/MpsSchemes.hpp"
 #include "case/TransportProperties.hpp"
@@ -15,31 +16,13 @@
 #include <gtest/gtest.h>
 
 using namespace mps;
+using mps::test::ClosureCase;
 using mps::test::errorOf;
 
 namespace {
 
 constexpr double l0 = 0.01;
 constexpr int depthLayers = 20; // water depth H = 20 l0 = 0.2 m
-
-struct ClosureCase {
-    MpsSchemes<2> schemes;
-    TransportProperties<2> transport;
-    MomentumTransportContext<2> context;
-    ClosureCase()
-        : schemes(MpsSchemes<2>::read(Dictionary::fromString("particleSpacing: 0.01\nkernel: KF5\n",
-                                                             "system/mpsSchemes.yaml"))),
-          transport(TransportProperties<2>::read(Dictionary::fromString(
-              "rho: 1000\nnu: 1.0e-6\ng: [0, -9.81]\n", "constant/transportProperties.yaml"))),
-          context{schemes, transport,
-                  referenceDensity<2>(*schemes.kernel, schemes.reLaplacian(), l0)} {}
-    std::unique_ptr<MomentumTransportModel<2>> model(const std::string& text) const {
-        const auto dict = Dictionary::fromString(text, "constant/momentumTransport.yaml");
-        auto m = MomentumTransportModel<2>::New(dict, context);
-        dict.checkUnknownKeys();
-        return m;
-    }
-};
 
 // An open channel: 30 columns of water 20 layers deep over two wall layers and a dummy layer,
 // fluid velocity (u(z), 0) with the log law of friction velocity uStar, z above the bed face.
