@@ -69,16 +69,16 @@ std::string lastPart(const CaseKey& key) {
 
 CaseKey CaseKey::resolve(const fs::path& caseDir, const std::string& key) {
     const auto dot = key.find('.');
-    if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) {
-        throw Error(fmt::format("case key '{}': expected '<dictionary>.<key>', e.g. "
-                                "'mpsSchemes.kernel'",
+    if (key.empty() || dot == 0 || (dot != std::string::npos && dot + 1 == key.size())) {
+        throw Error(fmt::format("case key '{}': expected '<dictionary>.<key>' (e.g. "
+                                "'mpsSchemes.kernel') or a whole '<dictionary>'",
                                 key));
     }
     const std::string dictionary = key.substr(0, dot);
     for (const char* folder : {"system", "constant"}) {
         const fs::path file = fs::path(folder) / (dictionary + ".yaml");
         if (fs::is_regular_file(caseDir / file)) {
-            return {file, key.substr(dot + 1)};
+            return {file, dot == std::string::npos ? "" : key.substr(dot + 1)};
         }
     }
     std::string known;
@@ -106,7 +106,16 @@ void setCaseValue(const fs::path& caseDir, const std::string& key, const std::st
     YAML::Node root = load(caseDir, k);
     YAML::Node parent = parentOf(root, k, key);
     try {
-        parent[lastPart(k)] = YAML::Load(value);
+        if (k.path.empty()) {
+            // The whole dictionary: a map replaces the file's contents.
+            root.reset(YAML::Load(value));
+            if (!root.IsMap()) {
+                throw Error(fmt::format("case key '{}': a whole dictionary takes a map, not '{}'",
+                                        key, value));
+            }
+        } else {
+            parent[lastPart(k)] = YAML::Load(value);
+        }
     } catch (const YAML::Exception& e) {
         throw Error(fmt::format("case key '{}': value '{}' is not YAML: {}", key, value, e.what()));
     }

@@ -8,7 +8,9 @@ namespace mps {
 //- The dictionary file a case key names: "<dictionary>.<key path>" -> system/<dictionary>.yaml
 //  or constant/<dictionary>.yaml (whichever the case has), with the key path after the first
 //  dot ("mpsSolution.pressure.solver.type" -> system/mpsSolution.yaml, pressure.solver.type).
-//  An error names the dictionaries the case has when neither file exists.
+//  A key without a dot is the whole dictionary (path empty): its value replaces the file's
+//  contents ("momentumTransport: {model: kEpsilon, initialK: 1e-5, ...}"). An error names the
+//  dictionaries the case has when neither file exists.
 struct CaseKey {
     std::filesystem::path file; // relative to the case
     std::string path;           // dotted path inside the file

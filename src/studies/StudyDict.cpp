@@ -37,9 +37,6 @@ StudyDict StudyDict::read(const Dictionary& dict) {
         if (values.empty()) {
             parameters.fail(key, "give at least one value");
         }
-        if (key.find('.') == std::string::npos) {
-            parameters.fail(key, "a case key is '<dictionary>.<key>', e.g. 'mpsSchemes.kernel'");
-        }
         s.parameters.push_back({key, std::move(values)});
     }
     if (s.parameters.empty()) {
@@ -85,18 +82,29 @@ void StudyDict::override(const std::vector<std::string>& sets) {
                                     set));
         }
         StudyParameter parameter{set.substr(0, equals), {}};
-        std::stringstream values(set.substr(equals + 1));
-        for (std::string v; std::getline(values, v, ',');) {
-            if (v.empty()) {
+        // Split at commas outside braces and brackets, so map and list values stay whole.
+        const std::string text = set.substr(equals + 1);
+        int depth = 0;
+        std::string value;
+        const auto push = [&] {
+            if (value.empty()) {
                 throw Error(fmt::format("-set '{}': empty value", set));
             }
-            parameter.values.push_back(v);
+            parameter.values.push_back(value);
+            value.clear();
+        };
+        for (const char c : text) {
+            depth += (c == '{' || c == '[') ? 1 : (c == '}' || c == ']') ? -1 : 0;
+            if (c == ',' && depth == 0) {
+                push();
+            } else {
+                value += c;
+            }
         }
-        if (parameter.key.find('.') == std::string::npos) {
-            throw Error(fmt::format("-set '{}': a case key is '<dictionary>.<key>', e.g. "
-                                    "'mpsSchemes.kernel'",
-                                    set));
+        if (depth != 0) {
+            throw Error(fmt::format("-set '{}': unbalanced braces or brackets", set));
         }
+        push();
         const auto it =
             std::find_if(parameters.begin(), parameters.end(),
                          [&](const StudyParameter& p) { return p.key == parameter.key; });

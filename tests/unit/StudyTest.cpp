@@ -72,17 +72,20 @@ TEST(StudyDict, MetricsParetoAndOverrides) {
     ASSERT_EQ(s.parameters.size(), 2u);
     EXPECT_EQ(s.parameters[0].values, (std::vector<std::string>{"KF2", "KF3"}));
     EXPECT_EQ(s.parameters[1].key, "controlDict.maxCo");
-    EXPECT_NE(errorOf([&] { s.override({"kernel=KF1"}); }).find("'<dictionary>.<key>'"),
-              std::string::npos);
+    // Values may be maps: commas inside braces or brackets do not split.
+    s.override({"momentumTransport={model: inviscid},{model: kEpsilon, initialK: 1.0e-5}"});
+    EXPECT_EQ(s.parameters.back().key, "momentumTransport"); // a whole dictionary
+    EXPECT_EQ(
+        s.parameters.back().values,
+        (std::vector<std::string>{"{model: inviscid}", "{model: kEpsilon, initialK: 1.0e-5}"}));
     EXPECT_NE(errorOf([&] { s.override({"mpsSchemes.kernel="}); }).find("key=value"),
               std::string::npos);
+    EXPECT_NE(errorOf([&] { s.override({"a.b={x: 1"}); }).find("unbalanced"), std::string::npos);
 }
 
 TEST(StudyDict, BadDictionariesNameTheKey) {
     const auto bad = [](const std::string& text) { return errorOf([&] { readStudy(text); }); };
     EXPECT_NE(bad("name: a/b\nparameters: {mpsSchemes.kernel: [KF1]}\n").find("key 'name'"),
-              std::string::npos);
-    EXPECT_NE(bad("name: a\nparameters: {kernel: [KF1]}\n").find("'<dictionary>.<key>'"),
               std::string::npos);
     EXPECT_NE(bad("name: a\nparameters: {mpsSchemes.kernel: []}\n").find("at least one value"),
               std::string::npos);
