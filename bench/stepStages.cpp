@@ -15,6 +15,7 @@
 // Usage: stepStages [--divisions "20 40 80"] [--endTime 0.1] [--solvers] [--markdown]
 // Prints a Markdown section (bench/run puts it into docs/performance.md).
 
+#include "BenchCase.hpp"
 #include "core/Application.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Log.hpp"
@@ -44,30 +45,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double columnWidth = 0.146; // L [m], tutorials/damBreak
-
-std::string readText(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-void writeText(const fs::path& file, const std::string& text) {
-    std::ofstream(file) << text;
-}
-
-// Replace the value of a top-level "key: value" line (the tutorial's comment after it is kept
-// out of the way by replacing the whole line).
-void setTopLevel(const fs::path& file, const std::string& key, const std::string& value) {
-    const std::regex line("^" + key + ":.*$", std::regex::multiline);
-    const std::string text = readText(file);
-    if (!std::regex_search(text, line)) {
-        throw mps::Error(fmt::format("stepStages: no '{}:' line in {}", key, file.string()));
-    }
-    writeText(file, std::regex_replace(text, line, key + ": " + value));
-}
-
 struct StageRow {
     int divisions = 0;
     std::size_t particles = 0;
@@ -85,23 +62,6 @@ struct SolverRow {
     bool converged = false;
     double seconds = 0.0;
 };
-
-fs::path makeCase(const fs::path& tutorial, int divisions, double endTime) {
-    std::random_device rd;
-    const fs::path dir =
-        fs::temp_directory_path() / fmt::format("mpsStepStages-L{}-{}{}", divisions, rd(), rd());
-    fs::create_directories(dir);
-    for (const char* sub : {"system", "constant"}) {
-        fs::copy(tutorial / sub, dir / sub, fs::copy_options::recursive);
-    }
-    fs::remove(dir / "system/functions.yaml");
-    setTopLevel(dir / "system/mpsSchemes.yaml", "particleSpacing",
-                fmt::format("{:.10g}", columnWidth / divisions));
-    setTopLevel(dir / "system/controlDict.yaml", "endTime", fmt::format("{}", endTime));
-    setTopLevel(dir / "system/controlDict.yaml", "writeInterval", fmt::format("{}", endTime));
-    setTopLevel(dir / "system/controlDict.yaml", "logInterval", "1000000");
-    return dir;
-}
 
 StageRow runCase(const fs::path& dir, int divisions) {
     mps::Log::setQuiet(true);
@@ -148,7 +108,7 @@ std::vector<SolverRow> solveSnapshot(const fs::path& dir, int divisions, double 
     const double dt = recordedDeltaT(timeDir);
 
     // The tutorial's pressure settings with the solver swapped: the rest of the file as is.
-    const std::string solution = readText(dir / "system/mpsSolution.yaml");
+    const std::string solution = mps::bench::readText(dir / "system/mpsSolution.yaml");
     const std::regex solverBlock("\\n  solver:[^]*?(\\n  [a-zA-Z]|$)");
 
     std::vector<SolverRow> rows;
@@ -220,7 +180,7 @@ int main(int argc, char** argv) {
         std::vector<SolverRow> solves;
         for (const int n : divisions) {
             std::cerr << fmt::format("stepStages: L/{} to t = {} s\n", n, endTime);
-            const fs::path dir = makeCase(tutorial, n, endTime);
+            const fs::path dir = mps::bench::makeDamBreakCase(tutorial, n, endTime, "StepStages");
             StageRow row = runCase(dir, n);
             const auto snapshot = mps::readVtu<2>(dir / mps::timeName(endTime) / "particles.vtu");
             row.particles = snapshot.size();
