@@ -13,6 +13,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace mps::bench {
 
@@ -59,6 +60,16 @@ inline fs::path makeDamBreakCase(const fs::path& tutorial, int divisions, double
     setTopLevel(dir / "system/controlDict.yaml", "writeInterval", fmt::format("{}", endTime));
     setTopLevel(dir / "system/controlDict.yaml", "logInterval", "1000000");
     return dir;
+}
+
+//- "20 40 80" -> {20, 40, 80} (a command-line list of spacings as L / l0).
+inline std::vector<int> integers(const std::string& text) {
+    std::vector<int> out;
+    std::istringstream list(text);
+    for (int n = 0; list >> n;) {
+        out.push_back(n);
+    }
+    return out;
 }
 
 } // namespace mps::bench

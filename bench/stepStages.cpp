@@ -160,11 +160,7 @@ int main(int argc, char** argv) {
     for (int k = 1; k < argc; ++k) {
         const std::string arg = argv[k];
         if (arg == "--divisions" && k + 1 < argc) {
-            divisions.clear();
-            std::istringstream list(argv[++k]);
-            for (int n = 0; list >> n;) {
-                divisions.push_back(n);
-            }
+            divisions = mps::bench::integers(argv[++k]);
         } else if (arg == "--endTime" && k + 1 < argc) {
             endTime = std::atof(argv[++k]);
         } else if (arg == "--keep") {
