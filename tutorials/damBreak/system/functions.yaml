@@ -14,7 +14,8 @@ functions:
           scaleY: 0.146        # front = Z L
           title: Koshizuka & Oka (1996), experiment
   freeSurface:
-    type: freeSurfaceCount
+    type: freeSurfaceCount   # the seed's Figure 5: particles at atmospheric pressure over time
+    plot: {y: [surface, zeroPressure], title: Free-surface particles}
   surface:
     type: freeSurface        # the surface profile as polylines: surface.pvd opens in ParaView
     interval: 0.05
