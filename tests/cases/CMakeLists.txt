@@ -42,3 +42,9 @@ add_test(NAME solver.stopOnSignal
 add_test(NAME study.tinySweep
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkStudy $<TARGET_FILE:mpsStudy>
             ${PROJECT_SOURCE_DIR}/tutorials/damBreak)
+
+# kill -9 at random moments never leaves a corrupt time; the run continues from the latest.
+add_test(NAME solver.killNineLeavesNoCorruptTime
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkKill $<TARGET_FILE:mpsFoam>
+            $<TARGET_FILE:mpsGenerateParticles> $<TARGET_FILE:mpsPostProcess>
+            ${PROJECT_SOURCE_DIR}/tutorials/damBreak)
