@@ -4,12 +4,14 @@
 #include "core/Log.hpp"
 #include "core/StopSignal.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/PvdCollection.hpp"
 #include "io/TimeName.hpp"
 #include "io/TimeWriter.hpp"
 #include "io/VtuReader.hpp"
 #include "operators/NumberDensity.hpp"
 #include "operators/ReferenceDensity.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/core.h>
@@ -248,10 +250,43 @@ void Simulation<Dim>::logStageTimes() const {
     }
 }
 
+// A run killed between a time's particles.vtu and the collection's rewrite leaves a complete
+// time that particles.pvd does not list: add every such time up to the start time, so the
+// collection lists exactly the complete times (the rest is written as the run goes).
+template <int Dim>
+void Simulation<Dim>::completeCollection() const {
+    PvdCollection pvd(caseDir_ / "particles.pvd"); // the precision TimeWriter uses
+    pvd.loadIfExists();
+    bool added = false;
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(startTime_));
+    for (const auto& [time, dir] : listTimeDirectories(caseDir_)) {
+        if (time > startTime_ + tolerance) {
+            continue;
+        }
+        const std::string name = dir.filename().string();
+        const bool listed =
+            std::any_of(pvd.entries().begin(), pvd.entries().end(),
+                        [&](const auto& e) { return e.file.parent_path().string() == name; });
+        if (!listed) {
+            double exact = time;
+            readVtu<Dim>(dir / "particles.vtu", &exact); // the file's own TimeValue
+            pvd.add(exact, std::filesystem::path(name) / "particles.vtu");
+            Log::info("particles.pvd: added time {} (written by an earlier run that stopped before "
+                      "listing it)",
+                      name);
+            added = true;
+        }
+    }
+    if (added) {
+        pvd.write();
+    }
+}
+
 template <int Dim>
 int Simulation<Dim>::run() {
     StopSignal::install();
     wallClockStart_ = wallClock();
+    completeCollection();
     if (functions_) {
         functions_->execute(particles_, time_, startStep_);
     }

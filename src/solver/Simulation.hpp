@@ -47,6 +47,7 @@ private:
     //- Largest fluid speed, for the Courant limit and the log line.
     double maxFluidSpeed() const;
     void logStageTimes() const;
+    void completeCollection() const;
     void logStep(int step, double dt, double maxSpeed,
                  const typename ProjectionStep<Dim>::Report& report) const;
 
