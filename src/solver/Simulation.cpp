@@ -250,14 +250,18 @@ void Simulation<Dim>::logStageTimes() const {
     }
 }
 
-// A run killed between a time's particles.vtu and the collection's rewrite leaves a complete
-// time that particles.pvd does not list: add every such time up to the start time, so the
-// collection lists exactly the complete times (the rest is written as the run goes).
+// The collection at the start: entries after the start time belong to a run this one replaces
+// (a restart from an earlier time) and go; a run killed between a time's particles.vtu and the
+// collection's rewrite left a complete time the collection does not list, which is added. The
+// collection then lists exactly the complete times up to the start (the rest is written as the
+// run goes).
 template <int Dim>
 void Simulation<Dim>::completeCollection() const {
     PvdCollection pvd(caseDir_ / "particles.pvd"); // the precision TimeWriter uses
-    pvd.loadIfExists();
-    bool added = false;
+    const bool existed = pvd.loadIfExists();
+    const std::size_t before = pvd.entries().size();
+    pvd.removeAfter(startTime_);
+    bool changed = pvd.entries().size() != before;
     const double tolerance = 1e-9 * std::max(1.0, std::abs(startTime_));
     for (const auto& [time, dir] : listTimeDirectories(caseDir_)) {
         if (time > startTime_ + tolerance) {
@@ -274,10 +278,10 @@ void Simulation<Dim>::completeCollection() const {
             Log::info("particles.pvd: added time {} (written by an earlier run that stopped before "
                       "listing it)",
                       name);
-            added = true;
+            changed = true;
         }
     }
-    if (added) {
+    if (changed || !existed) {
         pvd.write();
     }
 }
