@@ -24,13 +24,9 @@ CholmodSolver::~CholmodSolver() = default;
 
 SolverPerformance CholmodSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                                        Eigen::VectorXd& x) {
-    sparseOps::checkSystem(A, b, x, "cholmod");
     SolverPerformance perf;
-    perf.solver = "cholmod";
-    const double normB = b.norm();
-    if (normB == 0.0) { // the solution of A x = 0 is x = 0 for non-singular A
-        x.setZero();
-        perf.converged = true;
+    const double normB = beginSolve(A, b, x, "cholmod", perf);
+    if (normB == 0.0) {
         return perf;
     }
     r_.resize(A.rows());

@@ -21,13 +21,9 @@ JacobiSolver::JacobiSolver(const Dictionary& dict)
 
 SolverPerformance JacobiSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                                       Eigen::VectorXd& x) {
-    sparseOps::checkSystem(A, b, x, "jacobi");
     SolverPerformance perf;
-    perf.solver = "jacobi";
-    const double normB = b.norm();
-    if (normB == 0.0) { // the solution of A x = 0 is x = 0 for non-singular A
-        x.setZero();
-        perf.converged = true;
+    const double normB = beginSolve(A, b, x, "jacobi", perf);
+    if (normB == 0.0) {
         return perf;
     }
 

@@ -1,5 +1,7 @@
 #include "linearSolvers/LinearSolver.hpp"
 
+#include "linearSolvers/SparseOps.hpp"
+
 #include <array>
 #include <string>
 
@@ -20,6 +22,18 @@ SolverControls SolverControls::read(const Dictionary& dict) {
 bool SolverControls::converged(double residual, double initialResidual) const {
     // Comparisons are false for NaN, so a solve that produced NaN never counts as converged.
     return residual <= tolerance || residual <= relTol * initialResidual;
+}
+
+double beginSolve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  const std::string& solver, SolverPerformance& perf) {
+    sparseOps::checkSystem(A, b, x, solver);
+    perf.solver = solver;
+    const double normB = b.norm();
+    if (normB == 0.0) { // the solution of A x = 0 is x = 0 for non-singular A
+        x.setZero();
+        perf.converged = true;
+    }
+    return normB;
 }
 
 std::unique_ptr<LinearSolver> LinearSolver::New(const Dictionary& solverDict) {

@@ -34,6 +34,12 @@ struct SolverPerformance {
     bool converged = false;
 };
 
+//- The start every solver shares: check the system (sizes, square, compressed), name the solver
+//  in `perf`, and solve b = 0 (x = 0 for the non-singular A). Returns ||b||, 0 when the solve is
+//  already complete.
+double beginSolve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  const std::string& solver, SolverPerformance& perf);
+
 //- Solver of A x = b for the symmetric positive definite pressure matrix (family "linear solver").
 class LinearSolver {
 public:

@@ -13,13 +13,9 @@ PCGSolver::PCGSolver(std::string name, const SolverControls& controls,
 
 SolverPerformance PCGSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                                    Eigen::VectorXd& x) {
-    sparseOps::checkSystem(A, b, x, name_);
     SolverPerformance perf;
-    perf.solver = name_;
-    const double normB = b.norm();
-    if (normB == 0.0) { // the solution of A x = 0 is x = 0 for non-singular A
-        x.setZero();
-        perf.converged = true;
+    const double normB = beginSolve(A, b, x, name_, perf);
+    if (normB == 0.0) {
         return perf;
     }
 
