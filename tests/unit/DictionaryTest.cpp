@@ -1,5 +1,6 @@
 #include "core/Dictionary.hpp"
 
+#include "IoTestSupport.hpp"
 #include "core/Error.hpp"
 
 #include <array>
@@ -9,20 +10,9 @@
 using mps::Dictionary;
 using mps::Error;
 using mps::Range;
+using mps::test::errorOf;
 
 namespace {
-
-// Run f, expect an mps::Error, return its message.
-template <class F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an mps::Error";
-    return {};
-}
 
 const std::string sample = R"(kernel: KF4
 particleSpacing: 0.008

@@ -20,6 +20,7 @@ using mps::FunctionObjectContext;
 using mps::ParticleKind;
 using mps::ParticleSet;
 using mps::Vector;
+using mps::test::errorOf;
 using mps::test::readText;
 using mps::test::ScopedTempDir;
 
@@ -39,16 +40,6 @@ FunctionObjectContext contextIn(const ScopedTempDir& dir) {
 }
 
 // Message of the mps::Error thrown by f ("" and a failure if none).
-template <class F>
-std::string messageOf(F&& f) {
-    try {
-        f();
-    } catch (const mps::Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no mps::Error";
-    return {};
-}
 
 // '#' lines and table lines of a written CSV, separately.
 struct CsvText {
@@ -197,16 +188,16 @@ TEST(FunctionObjectEnergy, BadInputIsAnError) {
     const auto context = contextIn(dir);
     const auto dict = Dictionary::fromString("referense: 1\n", "f.yaml");
     mps::Energy<2> energy("e", dict, context);
-    EXPECT_NE(messageOf([&] { dict.checkUnknownKeys(); }).find("did you mean 'reference'"),
+    EXPECT_NE(errorOf([&] { dict.checkUnknownKeys(); }).find("did you mean 'reference'"),
               std::string::npos);
-    EXPECT_NE(messageOf([&] {
+    EXPECT_NE(errorOf([&] {
                   mps::Energy<2>("e", Dictionary::fromString("reference: [0]\n", "f.yaml"),
                                  context);
               }).find("expected a number"),
               std::string::npos);
     auto noDensity = context;
     noDensity.rho = 0.0;
-    EXPECT_NE(messageOf([&] {
+    EXPECT_NE(errorOf([&] {
                   mps::Energy<2>("e", Dictionary::fromString("{}", "f.yaml"), noDensity);
               }).find("density > 0"),
               std::string::npos);
@@ -321,7 +312,7 @@ TEST(FunctionObjectParticleCount, BadInputIsAnError) {
     ScopedTempDir dir;
     const auto context = contextIn(dir);
     const auto errorFor = [&](const std::string& yaml) {
-        return messageOf([&] {
+        return errorOf([&] {
             const auto dict = Dictionary::fromString(yaml, "f.yaml");
             mps::ParticleCount<2> n("n", dict, context);
             dict.checkUnknownKeys();
@@ -343,7 +334,7 @@ TEST(FunctionObjectParticleCount, BadInputIsAnError) {
               std::string::npos);
     auto noSpacing = context;
     noSpacing.particleSpacing = 0.0;
-    EXPECT_NE(messageOf([&] {
+    EXPECT_NE(errorOf([&] {
                   mps::ParticleCount<2>("n", Dictionary::fromString("{}", "f.yaml"), noSpacing);
               }).find("particle spacing"),
               std::string::npos);

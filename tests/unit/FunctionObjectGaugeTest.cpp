@@ -20,6 +20,7 @@ using mps::FunctionObjectContext;
 using mps::ParticleKind;
 using mps::ParticleSet;
 using mps::Vector;
+using mps::test::errorOf;
 using mps::test::readText;
 using mps::test::ScopedTempDir;
 using mps::test::writeText;
@@ -35,17 +36,6 @@ FunctionObjectContext caseAt(const ScopedTempDir& dir) {
     c.caseDir = dir.path();
     c.particleSpacing = l0;
     return c;
-}
-
-template <class F>
-std::string thrownBy(F&& f) {
-    try {
-        f();
-    } catch (const mps::Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no mps::Error";
-    return {};
 }
 
 std::vector<std::string> linesOf(const std::filesystem::path& file) {
@@ -200,7 +190,7 @@ TEST(FunctionObjectWaveGauge, ThreeDimensionsUseAVerticalCylinder) {
     mps::WaveGauge<3> gauge("g", dict, caseAt(dir));
     dict.checkUnknownKeys();
     EXPECT_EQ(gauge.measure(set), (std::vector<double>{0.375, 0.625, 0.375, 0.625, 0.375}));
-    EXPECT_NE(thrownBy([&] {
+    EXPECT_NE(errorOf([&] {
                   mps::WaveGauge<3>("g", Dictionary::fromString("gauges: {a: 0.5}\n", "f.yaml"),
                                     caseAt(dir));
               }).find("expected a list of 2 numbers"),
@@ -210,7 +200,7 @@ TEST(FunctionObjectWaveGauge, ThreeDimensionsUseAVerticalCylinder) {
 TEST(FunctionObjectWaveGauge, BadGaugeListsAndKeys) {
     ScopedTempDir dir;
     const auto errorFor = [&](const std::string& yaml) {
-        return thrownBy([&] {
+        return errorOf([&] {
             const auto dict = Dictionary::fromString(yaml, "f.yaml");
             mps::WaveGauge<2> g("g", dict, caseAt(dir));
             dict.checkUnknownKeys();
@@ -229,7 +219,7 @@ TEST(FunctionObjectWaveGauge, BadGaugeListsAndKeys) {
               std::string::npos);
     auto noSpacing = caseAt(dir);
     noSpacing.particleSpacing = 0.0;
-    EXPECT_NE(thrownBy([&] {
+    EXPECT_NE(errorOf([&] {
                   mps::WaveGauge<2>("g", Dictionary::fromString("gauges: {a: 1}\n", "f.yaml"),
                                     noSpacing);
               }).find("particle spacing"),
@@ -347,9 +337,9 @@ TEST(FunctionObjectProfileError, BadReferenceFilesFailAtConstructionWithFileAndL
     ScopedTempDir dir;
     const std::string file = (dir / "profile.csv").string();
     const auto errorFor = [&](const std::string& csv, const std::string& keys = "") {
-        return thrownBy([&] { profileOf(dir, csv, keys); });
+        return errorOf([&] { profileOf(dir, csv, keys); });
     };
-    std::string msg = thrownBy([&] {
+    std::string msg = errorOf([&] {
         mps::ProfileError<2>("err", Dictionary::fromString("reference: nothing.csv\n", "f.yaml"),
                              caseAt(dir));
     });
@@ -379,7 +369,7 @@ TEST(FunctionObjectProfileError, BadReferenceFilesFailAtConstructionWithFileAndL
     EXPECT_NE(errorFor(good, "times: 0.5\n").find("expected a list"), std::string::npos);
     EXPECT_NE(errorFor(good, "halfwidth: 2\n").find("did you mean 'halfWidth'"), std::string::npos);
     EXPECT_NE(errorFor(good, "linkDistance: 0\n").find("out of range"), std::string::npos);
-    EXPECT_NE(thrownBy([&] {
+    EXPECT_NE(errorOf([&] {
                   mps::ProfileError<2>("err", Dictionary::fromString("times: [1]\n", "f.yaml"),
                                        caseAt(dir));
               }).find("missing required key 'reference'"),
@@ -406,6 +396,6 @@ TEST(FunctionObjectProfileError, ThreeDimensionsReadXYZ) {
 
     writeText(dir / "surface.csv", "x,y\n0.25,0.25\n");
     EXPECT_NE(
-        thrownBy([&] { mps::ProfileError<3>("err", dict, caseAt(dir)); }).find("no column 'z'"),
+        errorOf([&] { mps::ProfileError<3>("err", dict, caseAt(dir)); }).find("no column 'z'"),
         std::string::npos);
 }

@@ -25,22 +25,12 @@ using mps::FunctionObjectList;
 using mps::ParticleKind;
 using mps::ParticleSet;
 using mps::Vector;
+using mps::test::errorOf;
 using mps::test::readText;
 using mps::test::ScopedTempDir;
 using mps::test::writeText;
 
 namespace {
-
-template <class F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an mps::Error";
-    return {};
-}
 
 // l0 = 1/8 is a binary fraction: every lattice coordinate and every front/height below is exact,
 // so the CSV text can be compared character by character.

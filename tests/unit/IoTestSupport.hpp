@@ -6,7 +6,6 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <gtest/gtest.h>
 #include <sstream>
 #include <string>
@@ -15,14 +14,16 @@
 
 namespace mps::test {
 
-//- The message of the mps::Error that f throws, or "" when it throws none.
-inline std::string errorOf(const std::function<void()>& f) {
+//- The message of the mps::Error that f throws; a test failure (and "") when it throws none.
+template <class F>
+std::string errorOf(F&& f) {
     try {
         f();
     } catch (const Error& e) {
         return e.what();
     }
-    return "";
+    ADD_FAILURE() << "expected an mps::Error";
+    return {};
 }
 
 //- A fresh, empty directory for one test, removed with everything in it at the end.
