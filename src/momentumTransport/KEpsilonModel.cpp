@@ -14,27 +14,34 @@ namespace {
 const std::array<std::string, 2> means{"arithmetic", "harmonic"};
 const std::array<std::string, 2> invariants{"magnitude", "shear"};
 
-// eq (13) / (20): <lap phi>_i over fluid neighbours only (no flux through walls)
+// eqs (13), (20): <lap k>_i and <lap eps>_i in one pass over the neighbours (same pairs, same
+// weights), over fluid neighbours only (no flux through walls)
 template <int Dim>
-void fluidLaplacian(const ParticleSet<Dim>& set, const NeighbourList& list, const Kernel& kernel,
-                    double re, double factor, const std::vector<double>& phi,
-                    std::vector<double>& out) {
+void fluidLaplacians(const ParticleSet<Dim>& set, const NeighbourList& list, const Kernel& kernel,
+                     double re, double factor, const std::vector<double>& k,
+                     const std::vector<double>& eps, std::vector<double>& lapK,
+                     std::vector<double>& lapEps) {
     const auto& kinds = set.kinds();
-    out.assign(set.size(), 0.0);
+    lapK.assign(set.size(), 0.0);
+    lapEps.assign(set.size(), 0.0);
     for (std::size_t i = 0; i < set.size(); ++i) {
         if (kinds[i] != ParticleKind::fluid) {
             continue;
         }
         const auto neighbours = list.of(i);
         const auto distances = list.distancesOf(i);
-        double sum = 0.0;
-        for (std::size_t k = 0; k < neighbours.size(); ++k) {
-            const auto j = static_cast<std::size_t>(neighbours[k]);
-            if (kinds[j] == ParticleKind::fluid && distances[k] < re) {
-                sum += (phi[j] - phi[i]) * kernel.weight(distances[k], re);
+        double sumK = 0.0;
+        double sumEps = 0.0;
+        for (std::size_t q = 0; q < neighbours.size(); ++q) {
+            const auto j = static_cast<std::size_t>(neighbours[q]);
+            if (kinds[j] == ParticleKind::fluid && distances[q] < re) {
+                const double w = kernel.weight(distances[q], re);
+                sumK += (k[j] - k[i]) * w;
+                sumEps += (eps[j] - eps[i]) * w;
             }
         }
-        out[i] = factor * sum;
+        lapK[i] = factor * sumK;
+        lapEps[i] = factor * sumEps;
     }
 }
 
@@ -100,8 +107,8 @@ void KEpsilonModel<Dim>::correct(ParticleSet<Dim>& set, const NeighbourList& lis
     auto& nut = set.scalarField(nutField);
     const double lapFactor =
         2.0 * Dim / (ctx_.laplacianReference.lambda * ctx_.laplacianReference.n0);
-    fluidLaplacian(set, list, *schemes.kernel, schemes.reLaplacian(), lapFactor, k, lapK_);
-    fluidLaplacian(set, list, *schemes.kernel, schemes.reLaplacian(), lapFactor, eps, lapEpsilon_);
+    fluidLaplacians(set, list, *schemes.kernel, schemes.reLaplacian(), lapFactor, k, eps, lapK_,
+                    lapEpsilon_);
     production_.assign(n, 0.0);
     const double nu = ctx_.transport.nu;
     const double sqrtCmu = std::sqrt(c_.cMu);

@@ -96,6 +96,35 @@ TEST(KEpsilon, ShearProductionWithAndWithoutTheLimiter) {
     }
 }
 
+TEST(KEpsilon, DiffusionIsTheMpsLaplacianOfKAndEpsilon) {
+    // u = 0 (no production); k = k0 (1 + a x^2), eps = e0 (1 + b y^2): eq (8) is exact on
+    // quadratics at lattice particles a radius from the edges, so one step gives
+    //   k'   = (k + dt (nu + nu_t/sigma_k) 2 a k0) / (1 + dt eps/k)
+    //   eps' = (eps + dt (nu + nu_t/sigma_eps) 2 b e0) / (1 + dt C2 eps/k).
+    const ClosureCase s;
+    const double k0 = 1e-3, e0 = 2e-3, a = 50.0, b = 30.0, dt = 1e-3;
+    auto model = s.model("model: kEpsilon\ninitialK: 1.0e-3\ninitialEpsilon: 2.0e-3\n");
+    auto set = block(14, [](const Vector<2>&) { return Vector<2>::Zero(); });
+    model->allocateFields(set);
+    auto& k = set.scalarField("k");
+    auto& eps = set.scalarField("epsilon");
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        const auto& x = set.positions()[i];
+        k[i] = k0 * (1.0 + a * x.x() * x.x());
+        eps[i] = e0 * (1.0 + b * x.y() * x.y());
+    }
+    const auto before = std::make_pair(k, eps);
+    const auto list = listOf(set, s.schemes.reLargest());
+    model->correct(set, list, dt);
+    const std::size_t i = 7 * 14 + 7; // interior: more than 3.1 l0 from every edge
+    const double ki = before.first[i], ei = before.second[i];
+    const double nuT = 0.09 * ki * ki / ei;
+    const double kNew = (ki + dt * (1e-6 + nuT) * 2 * a * k0) / (1.0 + dt * ei / ki);
+    const double eNew = (ei + dt * (1e-6 + nuT) * 2 * b * e0) / (1.0 + dt * 1.92 * ei / ki);
+    EXPECT_NEAR(k[i], kNew, 1e-12 * kNew);
+    EXPECT_NEAR(eps[i], eNew, 1e-12 * eNew);
+}
+
 TEST(KEpsilon, StaysPositiveAtAnyTimeStep) {
     const ClosureCase s;
     auto model = s.model("model: kEpsilon\ninitialK: 1.0\ninitialEpsilon: 1.0e-6\n");
