@@ -19,6 +19,7 @@
 #include <deque>
 #include <fmt/core.h>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <spawn.h>
 #include <sstream>
@@ -192,9 +193,15 @@ void Study::finish(Active& active, int exitCode) {
         }
     }
     if (record.status != "error") {
+        // Metrics often share a command (max and RMS of one comparison): each runs once.
+        std::map<std::string, std::pair<std::string, int>> outputs;
         for (const auto& metric : dict_.metrics) {
-            int code = 0;
-            const std::string out = capture(active.dir, metric.command, code);
+            auto [it, fresh] = outputs.try_emplace(metric.command);
+            if (fresh) {
+                it->second.first = capture(active.dir, metric.command, it->second.second);
+            }
+            const std::string& out = it->second.first;
+            const int code = it->second.second;
             std::smatch match;
             double value = StudyRecord::nan;
             if (std::regex_search(out, match, std::regex(metric.pattern)) && match.size() > 1) {

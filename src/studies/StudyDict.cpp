@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <fmt/core.h>
 #include <regex>
-#include <sstream>
 
 namespace mps {
 
