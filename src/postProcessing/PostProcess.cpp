@@ -136,8 +136,9 @@ PostProcess<Dim>::PostProcess(const CaseOptions& caseOptions, const PostProcessO
     }
     // The fields the objects need, checked on the first time before anything is written (a
     // later time without them stops run() there, with the earlier rows complete).
-    requireFields(readVtu<Dim>(times_.front().second / "particles.vtu"),
-                  functions_.requiredFields(), times_.front().second);
+    // (kept for run(), which would read it again otherwise)
+    first_ = readVtu<Dim>(times_.front().second / "particles.vtu", &firstFileTime_);
+    requireFields(*first_, functions_.requiredFields(), times_.front().second);
     for (const auto& d : dictionaries_) {
         d.logSettings();
     }
@@ -151,7 +152,14 @@ void PostProcess<Dim>::run() {
     const auto required = functions_.requiredFields();
     for (const auto& [time, dir] : times_) {
         double fileTime = time;
-        const auto set = readVtu<Dim>(dir / "particles.vtu", &fileTime);
+        ParticleSet<Dim> set;
+        if (first_) {
+            set = std::move(*first_);
+            fileTime = firstFileTime_;
+            first_.reset();
+        } else {
+            set = readVtu<Dim>(dir / "particles.vtu", &fileTime);
+        }
         requireFields(set, required, dir);
         functions_.executeAll(set, fileTime);
         Log::info("time {}: done", dir.filename().string());

@@ -5,6 +5,7 @@
 #include "postProcessing/TimeSelection.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,7 +46,9 @@ private:
     std::filesystem::path caseDir_;
     std::vector<std::pair<double, std::filesystem::path>> times_;
     FunctionObjectList<Dim> functions_;
-    std::vector<Dictionary> dictionaries_; // echoed to the log
+    std::vector<Dictionary> dictionaries_;  // echoed to the log
+    std::optional<ParticleSet<Dim>> first_; // the first time, read by the constructor's checks
+    double firstFileTime_ = 0.0;
 };
 
 } // namespace mps
