@@ -196,7 +196,13 @@ TEST(FreeSurfaceProfile, WritesSummaryProfilesAtTheIntervalAndTheVtpSeries) {
         << first;
     const std::string series = readText(folder / "surface.pvd");
     EXPECT_NE(series.find("file=\"0.05/surface.vtp\""), std::string::npos);
-    EXPECT_EQ(std::count(series.begin(), series.end(), '\n') > 0, true);
+    // One entry per profile written: 0, 0.05 and 0.1.
+    std::size_t entries = 0;
+    for (auto at = series.find("<DataSet"); at != std::string::npos;
+         at = series.find("<DataSet", at + 1)) {
+        ++entries;
+    }
+    EXPECT_EQ(entries, 3u);
 
     double time = -1.0;
     const auto lines = readVtpPolylines(folder / "0.1/surface.vtp", &time);
