@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "io/CsvColumns.hpp"
 
 #include <algorithm>
 #include <array>
@@ -15,110 +16,14 @@ namespace mps {
 
 namespace {
 
-std::string trimmed(const std::string& s) {
-    const auto first = s.find_first_not_of(" \t");
-    if (first == std::string::npos) {
-        return {};
-    }
-    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
-std::vector<std::string> fieldsOf(const std::string& line) {
-    std::vector<std::string> fields;
-    std::size_t start = 0;
-    while (true) {
-        const auto comma = line.find(',', start);
-        fields.push_back(trimmed(line.substr(start, comma - start)));
-        if (comma == std::string::npos) {
-            return fields;
-        }
-        start = comma + 1;
-    }
-}
-
-std::string joined(const std::vector<std::string>& names) {
-    std::string s;
-    for (const auto& n : names) {
-        s += (s.empty() ? "" : ", ") + n;
-    }
-    return s;
-}
-
-// The columns `wanted` of a CSV file: '#' and blank lines skipped, the first other line names
-// the columns, every later line is a row of as many fields. Errors go through dict.fail at
-// `key` and name the file and line.
-std::vector<std::vector<double>> readColumns(const Dictionary& dict, const std::string& key,
-                                             const std::filesystem::path& file,
-                                             const std::vector<std::string>& wanted) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        dict.fail(key, fmt::format("cannot open the reference profile {}: {}", file.string(),
-                                   std::filesystem::exists(file) ? "permission denied?"
-                                                                 : "file not found"));
-    }
-    const auto failAt = [&](int line, const std::string& message) {
-        dict.fail(key, fmt::format("{}:{}: {}", file.string(), line, message));
-    };
-    std::vector<std::string> header;
-    std::vector<std::size_t> column(wanted.size());
-    std::vector<std::vector<double>> values(wanted.size());
-    int lineNumber = 0;
-    for (std::string line; std::getline(in, line);) {
-        ++lineNumber;
-        if (!line.empty() && line.back() == '\r') {
-            line.pop_back(); // a file written on Windows
-        }
-        const std::string text = trimmed(line);
-        if (text.empty() || text[0] == '#') {
-            continue;
-        }
-        const auto fields = fieldsOf(text);
-        if (header.empty()) {
-            header = fields;
-            for (std::size_t w = 0; w < wanted.size(); ++w) {
-                const auto it = std::find(header.begin(), header.end(), wanted[w]);
-                if (it == header.end()) {
-                    failAt(lineNumber, fmt::format("no column '{}' in the header row (columns: "
-                                                   "{}; needed: {})",
-                                                   wanted[w], joined(header), joined(wanted)));
-                }
-                if (std::find(it + 1, header.end(), wanted[w]) != header.end()) {
-                    failAt(lineNumber, fmt::format("column '{}' appears twice", wanted[w]));
-                }
-                column[w] = static_cast<std::size_t>(it - header.begin());
-            }
-            continue;
-        }
-        if (fields.size() != header.size()) {
-            failAt(lineNumber,
-                   fmt::format("{} fields, the header row has {}", fields.size(), header.size()));
-        }
-        for (std::size_t w = 0; w < wanted.size(); ++w) {
-            const std::string& f = fields[column[w]];
-            double v = 0.0;
-            const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-            if (f.empty() || ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v)) {
-                failAt(lineNumber,
-                       fmt::format("column '{}': '{}' is not a finite number", wanted[w], f));
-            }
-            values[w].push_back(v);
-        }
-    }
-    if (header.empty() || values[0].empty()) {
-        dict.fail(key, fmt::format("{}: {}", file.string(),
-                                   header.empty() ? "no header row (column names)"
-                                                  : "no data rows after the header row"));
-    }
-    return values;
-}
-
 // Heights of the profile; its horizontal points go to `points`.
 template <int Dim>
 std::vector<double> readProfile(const Dictionary& dict, const std::filesystem::path& file,
                                 std::vector<Vector<Dim - 1>>& points) {
     const std::vector<std::string> wanted =
         Dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
-    const auto columns = readColumns(dict, "reference", file, wanted);
+    const auto columns =
+        readCsvColumns(dict, "reference", file, wanted, "reference profile").values;
     for (std::size_t k = 0; k < columns[0].size(); ++k) {
         Vector<Dim - 1> p;
         for (int d = 0; d < Dim - 1; ++d) {

@@ -31,9 +31,9 @@ void generateCase(const CaseOptions& options) {
     generateDict.logSettings();
 
     auto particles = generator.generate();
-    Log::info("{} particles: {} fluid, {} wall, {} dummy", particles.size(),
+    Log::info("{} particles: {} fluid, {} wall, {} dummy, {} moving wall", particles.size(),
               particles.count(ParticleKind::fluid), particles.count(ParticleKind::wall),
-              particles.count(ParticleKind::dummy));
+              particles.count(ParticleKind::dummy), particles.count(ParticleKind::movingBody));
 
     // beta = 0.97 (Koshizuka & Oka 1996) is the free-surface threshold: a wall particle
     // below it would be taken for a surface particle by the solver.

@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -99,16 +100,7 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
                              ? InitialPressure::zero
                              : InitialPressure::hydrostatic;
 
-        const double tol = latticeTolerance * spacing_;
-        const Vector<Dim> lo = block.region->lowerBound();
-        const Vector<Dim> hi = block.region->upperBound();
-        const bool below = (lo.array() < tank_.min.array() - tol).any();
-        if (below || (hi.array() > tank_.max.array() + tol).any()) {
-            b.fail(below ? "min" : "max",
-                   fmt::format("fluid block '{}' spans {} to {}, outside the tank {} to {}",
-                               block.name, vectorText(lo), vectorText(hi), vectorText(tank_.min),
-                               vectorText(tank_.max)));
-        }
+        checkInsideTank(b, *block.region, "fluid block", block.name);
         if (block.pressure == InitialPressure::hydrostatic) {
             Vector<Dim> down = Vector<Dim>::Zero();
             down[Dim - 1] = -1.0;
@@ -119,6 +111,116 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
             }
         }
         blocks_.push_back(std::move(block));
+    }
+    readBodies(dict);
+}
+
+template <int Dim>
+void ParticleGenerator<Dim>::checkInsideTank(const Dictionary& dict, const FluidRegion<Dim>& region,
+                                             const std::string& what,
+                                             const std::string& name) const {
+    const double tol = latticeTolerance * spacing_;
+    const Vector<Dim> lo = region.lowerBound();
+    const Vector<Dim> hi = region.upperBound();
+    const bool below = (lo.array() < tank_.min.array() - tol).any();
+    if (below || (hi.array() > tank_.max.array() + tol).any()) {
+        dict.fail(below ? "min" : "max",
+                  fmt::format("{} '{}' spans {} to {}, outside the tank {} to {}", what, name,
+                              vectorText(lo), vectorText(hi), vectorText(tank_.min),
+                              vectorText(tank_.max)));
+    }
+}
+
+template <int Dim>
+void ParticleGenerator<Dim>::readBodies(const Dictionary& dict) {
+    if (!dict.found("bodies")) {
+        return;
+    }
+    if (!dict.isDict("bodies")) {
+        dict.fail("bodies", "expected one entry per body: 'name: {type: box, min: [..], max: "
+                            "[..]}'");
+    }
+    const Dictionary bodies = dict.subDict("bodies");
+    for (const auto& name : bodies.keys()) {
+        const Dictionary b = bodies.subDict(name);
+        Body body;
+        body.name = name;
+        body.location = b.location();
+        body.region =
+            b.selectOrDefault<typename FluidRegion<Dim>::Registry>("type", "box").factory(b);
+        body.wallLayers = b.getIntOrDefault("wallLayers", tank_.wallLayers, Range::closed(1, 10));
+        body.dummyLayers =
+            b.getIntOrDefault("dummyLayers", tank_.dummyLayers, Range::closed(0, 10));
+        checkInsideTank(b, *body.region, "body", name);
+        bodies_.push_back(std::move(body));
+    }
+}
+
+template <int Dim>
+bool ParticleGenerator<Dim>::inBody(const typename LatticeBox<Dim>::Cell& c) const {
+    const Vector<Dim> x = cellCentre(c);
+    return std::any_of(bodies_.begin(), bodies_.end(),
+                       [&](const Body& b) { return b.region->contains(x); });
+}
+
+template <int Dim>
+long ParticleGenerator<Dim>::depthInside(const FluidRegion<Dim>& region,
+                                         const typename LatticeBox<Dim>::Cell& c,
+                                         long limit) const {
+    long depth = limit + 1;
+    LatticeBox<Dim> around;
+    for (int d = 0; d < Dim; ++d) {
+        around.lower[d] = c[d] - limit;
+        around.upper[d] = c[d] + limit + 1;
+    }
+    around.forEach([&](const auto& o) {
+        if (!region.contains(cellCentre(o))) {
+            depth = std::min(depth, (o - c).cwiseAbs().maxCoeff());
+        }
+    });
+    return depth;
+}
+
+template <int Dim>
+void ParticleGenerator<Dim>::addBodies(ParticleSet<Dim>& set) const {
+    if (bodies_.empty()) {
+        return;
+    }
+    auto& id = set.addScalarField(bodyFieldName, 0.0);
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        const auto& body = bodies_[b];
+        const long layers = body.wallLayers + body.dummyLayers;
+        std::size_t walls = 0;
+        std::size_t dummies = 0;
+        tank_.interior.forEach([&](const auto& c) {
+            const Vector<Dim> x = cellCentre(c);
+            if (!body.region->contains(x)) {
+                return;
+            }
+            for (std::size_t other = 0; other < b; ++other) {
+                if (bodies_[other].region->contains(x)) {
+                    throw Error(fmt::format("{}: body '{}' overlaps body '{}' ({}) at {}",
+                                            body.location, body.name, bodies_[other].name,
+                                            bodies_[other].location, vectorText(x)));
+                }
+            }
+            const long depth = depthInside(*body.region, c, layers);
+            if (depth > layers) {
+                return; // hollow: deeper than any neighbourhood reaches
+            }
+            const bool wall = depth <= body.wallLayers;
+            set.add(wall ? ParticleKind::movingBody : ParticleKind::dummy, x);
+            id.back() = static_cast<double>(b + 1);
+            ++(wall ? walls : dummies);
+        });
+        if (walls == 0) {
+            throw Error(fmt::format("{}: body '{}' holds no particle: it is smaller than one "
+                                    "particle spacing ({})",
+                                    body.location, body.name, spacing_));
+        }
+        Log::info("body '{}' (body {}): {} moving wall particles in {} layers, {} dummy "
+                  "particles in {} layers",
+                  body.name, b + 1, walls, body.wallLayers, dummies, body.dummyLayers);
     }
 }
 
@@ -144,11 +246,19 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
     for (std::size_t b = 0; b < blocks_.size(); ++b) {
         const auto& block = blocks_[b];
         std::vector<typename LatticeBox<Dim>::Cell> cells;
+        std::size_t carved = 0;
         in.forEach([&](const auto& c) {
             if (block.region->contains(cellCentre(c))) {
-                cells.push_back(c);
+                if (inBody(c)) {
+                    ++carved; // a body displaces the fluid it is placed in
+                } else {
+                    cells.push_back(c);
+                }
             }
         });
+        if (carved > 0) {
+            Log::info("fluid block '{}': {} cells inside bodies left empty", block.name, carved);
+        }
         if (cells.empty()) {
             throw Error(fmt::format("{}: fluid block '{}' holds no particle: it is smaller than "
                                     "one particle spacing ({})",
@@ -177,6 +287,7 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
     }
 
     addWalls(set);
+    addBodies(set);
     Log::info("tank: {} wall particles in {} layers, {} dummy particles in {} layers",
               set.count(ParticleKind::wall), tank_.wallLayers, set.count(ParticleKind::dummy),
               tank_.dummyLayers);

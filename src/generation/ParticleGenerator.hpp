@@ -39,6 +39,18 @@ public:
         InitialPressure pressure = InitialPressure::hydrostatic;
     };
 
+    //- A prescribed moving body (moved by constant/dynamicMotion.yaml): the lattice cells inside
+    //  its region, wallLayers deep as movingBody particles, the next dummyLayers as dummies,
+    //  hollow beyond (no fluid particle ever sees deeper cells). Fluid cells inside it are left
+    //  empty.
+    struct Body {
+        std::string name;
+        std::string location;
+        std::unique_ptr<FluidRegion<Dim>> region;
+        int wallLayers = 2;
+        int dummyLayers = 0;
+    };
+
     ParticleGenerator(const Dictionary& dict, const MpsSchemes<Dim>& schemes,
                       const TransportProperties<Dim>& transport);
 
@@ -52,6 +64,7 @@ public:
 
     const Tank& tank() const { return tank_; }
     const std::vector<FluidBlock>& blocks() const { return blocks_; }
+    const std::vector<Body>& bodies() const { return bodies_; }
 
     //- Dummy layers that make every wall particle's neighbourhood complete within the largest
     //  effective radius: particles m layers further out are m*l0 away, and they count when
@@ -62,10 +75,24 @@ private:
     Vector<Dim> cellCentre(const typename LatticeBox<Dim>::Cell& c) const;
     //- Append the wall and dummy layers around the tank interior.
     void addWalls(ParticleSet<Dim>& set) const;
+    //- Fail at dict's min or max when the region leaves the tank.
+    void checkInsideTank(const Dictionary& dict, const FluidRegion<Dim>& region,
+                         const std::string& what, const std::string& name) const;
+    //- Read `bodies` (name -> region and layers), checked against the tank and each other.
+    void readBodies(const Dictionary& dict);
+    //- Append the bodies' particles and the "body" field (only when there are bodies).
+    void addBodies(ParticleSet<Dim>& set) const;
+    //- Is the cell inside one of the bodies?
+    bool inBody(const typename LatticeBox<Dim>::Cell& c) const;
+    //- Chebyshev distance (in cells) from c to the nearest cell outside the region, if it is
+    //  at most `limit`; limit + 1 otherwise.
+    long depthInside(const FluidRegion<Dim>& region, const typename LatticeBox<Dim>::Cell& c,
+                     long limit) const;
 
     double spacing_;
     Tank tank_;
     std::vector<FluidBlock> blocks_;
+    std::vector<Body> bodies_;
     TransportProperties<Dim> transport_;
 };
 

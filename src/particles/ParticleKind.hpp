@@ -16,6 +16,11 @@ enum class ParticleKind : std::uint8_t {
     movingBody = 3, // wall particle of a prescribed moving body: like wall, with its own velocity
 };
 
+//- Optional scalar field naming the moving body a particle belongs to: 1, 2, ... in the order of
+//  the generator's `bodies` (0: none). Written only for cases with bodies; the body's wall layers
+//  are movingBody particles, its inner layers dummy particles, and all of them move together.
+inline constexpr const char* bodyFieldName = "body";
+
 inline constexpr std::array<ParticleKind, 4> allParticleKinds{
     ParticleKind::fluid, ParticleKind::wall, ParticleKind::dummy, ParticleKind::movingBody};
 

@@ -18,7 +18,7 @@ ProjectionStep<Dim>::ProjectionStep(const MpsSchemes<Dim>& schemes,
 
 template <int Dim>
 typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Dim>& set,
-                                                                  double dt) {
+                                                                  double time, double dt) {
     Report report;
     StageClock clock;
     const std::size_t n = set.size();
@@ -45,6 +45,9 @@ typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Di
             u[i] += dt * acceleration_[i];
             x[i] += dt * u[i];
         }
+    }
+    if (bodies_ != nullptr) {
+        bodies_->move(set, time, dt);
     }
 
     // 3. collisions, on the candidate pairs at x^k (particles moved < maxCo l0)

@@ -3,6 +3,7 @@
 #include "case/MpsSchemes.hpp"
 #include "case/TransportProperties.hpp"
 #include "momentumTransport/MomentumTransportModel.hpp"
+#include "motion/RigidBodies.hpp"
 #include "neighbourSearch/NeighbourSearch.hpp"
 #include "pressure/PressureEquation.hpp"
 #include "solver/Collision.hpp"
@@ -20,7 +21,9 @@ namespace mps {
 //    4. neighbours at x*, number density n* (eq 3), free surface, pressure equation (eq 2 / 25);
 //    5. correction u^{k+1} = u* - (dt/rho) <grad p^{k+1}>, x^{k+1} = x* + dt (u^{k+1} - u*)
 //       (eqs 30-31; the gradient at x* with the scheme of mpsSchemes).
-//  Only fluid particles move; walls and dummies keep their position and velocity.
+//  Only fluid particles and moving bodies move: a body (wall and dummy particles) takes its
+//  prescribed displacement in step 2, so n* and the pressure equation see it where it is at
+//  t + dt; fixed walls and dummies keep their position and velocity.
 template <int Dim>
 class ProjectionStep {
 public:
@@ -33,7 +36,11 @@ public:
     ProjectionStep(const MpsSchemes<Dim>& schemes, const TransportProperties<Dim>& transport,
                    MomentumTransportModel<Dim>& closure, PressureEquation<Dim>& pressure);
 
-    Report advance(ParticleSet<Dim>& set, double dt);
+    //- Advance the particles at `time` by dt.
+    Report advance(ParticleSet<Dim>& set, double time, double dt);
+
+    //- Moving bodies of the case (nullptr: none), owned by the caller.
+    void setBodies(const RigidBodies<Dim>* bodies) { bodies_ = bodies; }
 
     //- Free-surface flags of the last step (1 = surface), one per particle.
     const std::vector<std::uint8_t>& surface() const { return surface_; }
@@ -44,6 +51,7 @@ private:
     MomentumTransportModel<Dim>& closure_;
     PressureEquation<Dim>& pressure_;
     Collision<Dim> collision_;
+    const RigidBodies<Dim>* bodies_ = nullptr;
     NeighbourSearch<Dim> search_;
     double n0Gradient_;
 

@@ -121,6 +121,8 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
         }
     }
 
+    readBodies();
+
     // ---- function objects (optional file) ----
     const FunctionObjectContext foContext{caseDir_, startTime_, schemes_.particleSpacing,
                                           transport_.rho, transport_.g.norm()};
@@ -136,6 +138,7 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
     particles_.addScalarField("freeSurface");
     closure_->allocateFields(particles_);
     step_ = std::make_unique<ProjectionStep<Dim>>(schemes_, transport_, *closure_, *pressure_);
+    step_->setBodies(bodies_.get());
     // lambda0 / (2d): the explicit diffusion limit of the Laplacian of eq (8).
     timeStep_ = std::make_unique<TimeStepControl>(control_, schemes_.particleSpacing,
                                                   lapReference.lambda / (2.0 * Dim));
@@ -150,6 +153,28 @@ template <int Dim>
 Simulation<Dim>::~Simulation() = default;
 
 template <int Dim>
+void Simulation<Dim>::readBodies() {
+    const std::string name = "constant/dynamicMotion.yaml";
+    if (!std::filesystem::exists(caseDir_ / name)) {
+        if (particles_.hasScalarField(bodyFieldName)) {
+            const auto& ids = particles_.scalarField(bodyFieldName);
+            if (std::any_of(ids.begin(), ids.end(), [](double id) { return id != 0.0; })) {
+                throw Error(fmt::format("the particles hold moving bodies (field '{}') but the "
+                                        "case has no {} to move them",
+                                        bodyFieldName, name));
+            }
+        }
+        return;
+    }
+    const auto motionDict = readCaseDictionary(caseDir_, name);
+    const MotionContext context{caseDir_, transport_.g.norm(), schemes_.particleSpacing};
+    bodies_ = std::make_unique<RigidBodies<Dim>>(
+        motionDict, RigidBodies<Dim>::generatedNames(caseDir_), context, particles_);
+    motionDict.checkUnknownKeys();
+    dictionaries_.push_back(motionDict);
+}
+
+template <int Dim>
 void Simulation<Dim>::logSettings() const {
     for (const auto& d : dictionaries_) {
         d.logSettings();
@@ -158,6 +183,9 @@ void Simulation<Dim>::logSettings() const {
               startTime_, startStep_, particles_.size(), particles_.count(ParticleKind::fluid),
               particles_.count(ParticleKind::wall), particles_.count(ParticleKind::dummy),
               particles_.count(ParticleKind::movingBody));
+    if (bodies_) {
+        bodies_->logSummary();
+    }
     Log::info("closure {}; blow-up limits: |u| < {:.4g} m/s", closure_->name(),
               blowUp_->maxVelocity());
 }
@@ -221,7 +249,8 @@ template <int Dim>
 double Simulation<Dim>::maxFluidSpeed() const {
     double m = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        if (particles_.kinds()[i] == ParticleKind::fluid) {
+        const auto kind = particles_.kinds()[i];
+        if (kind == ParticleKind::fluid || kind == ParticleKind::movingBody) {
             m = std::max(m, particles_.velocities()[i].norm());
         }
     }
@@ -316,7 +345,7 @@ int Simulation<Dim>::run() {
             return 3;
         }
         StageClock stepClock;
-        const auto report = step_->advance(particles_, stepDt);
+        const auto report = step_->advance(particles_, time_, stepDt);
         ++step;
         ++stepsRun_;
         stageTimes_ += report.stages;

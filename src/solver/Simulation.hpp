@@ -44,7 +44,9 @@ public:
 private:
     void write(double time, int step, double dt);
     void writeStatus(Status status, const std::string& reason, double failureTime) const;
-    //- Largest fluid speed, for the Courant limit and the log line.
+    //- Read constant/dynamicMotion.yaml when the case has one; refuse body particles without it.
+    void readBodies();
+    //- Largest fluid or moving-body speed, for the Courant limit and the log line.
     double maxFluidSpeed() const;
     void logStageTimes() const;
     void completeCollection() const;
@@ -59,6 +61,7 @@ private:
     std::unique_ptr<MomentumTransportModel<Dim>> closure_;
     std::unique_ptr<PressureEquation<Dim>> pressure_;
     std::unique_ptr<FunctionObjectList<Dim>> functions_;
+    std::unique_ptr<RigidBodies<Dim>> bodies_; // only when the case has moving bodies
     std::unique_ptr<ProjectionStep<Dim>> step_;
     std::unique_ptr<TimeStepControl> timeStep_;
     std::unique_ptr<BlowUpDetector<Dim>> blowUp_;

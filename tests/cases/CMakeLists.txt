@@ -1,27 +1,34 @@
-# Bad-input tests: each folder of <folder>/ breaks a copy of the damBreak tutorial (script
-# `break`), may give the application extra arguments (`args`, one per line) and lists in `expect`
-# what the error message must contain. The application must fail, say so clearly, and write
-# nothing. With a generator, the tutorial is generated before it is broken (the solver and the
-# post-processor need particles to start from).
+# Bad-input tests: each folder of <folder>/ breaks a copy of a tutorial (damBreak unless
+# TUTORIAL names another) with its script `break`, may give the application extra arguments
+# (`args`, one per line) and lists in `expect` what the error message must contain. The
+# application must fail, say so clearly, and write nothing. With a GENERATOR, the tutorial is
+# generated before it is broken (the solver and the post-processor need particles to start from).
 function(mps_bad_input_tests folder app)
+    cmake_parse_arguments(PARSE_ARGV 2 BAD "" "GENERATOR;TUTORIAL" "")
     file(GLOB cases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*)
     set(generator "")
-    if(ARGC GREATER 2)
-        set(generator $<TARGET_FILE:${ARGV2}>)
+    if(BAD_GENERATOR)
+        set(generator $<TARGET_FILE:${BAD_GENERATOR}>)
+    endif()
+    if(NOT BAD_TUTORIAL)
+        set(BAD_TUTORIAL damBreak)
     endif()
     foreach(casedef IN LISTS cases)
         if(IS_DIRECTORY ${casedef})
             get_filename_component(name ${casedef} NAME)
             add_test(NAME badInput.${app}.${name}
                 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkBadInput $<TARGET_FILE:${app}>
-                        ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${casedef} ${generator})
+                        ${PROJECT_SOURCE_DIR}/tutorials/${BAD_TUTORIAL} ${casedef} ${generator})
         endif()
     endforeach()
 endfunction()
 
 mps_bad_input_tests(badInput mpsGenerateParticles)
-mps_bad_input_tests(badInputSolver mpsFoam mpsGenerateParticles)
-mps_bad_input_tests(badInputPostProcess mpsPostProcess mpsGenerateParticles)
+mps_bad_input_tests(badInputSolver mpsFoam GENERATOR mpsGenerateParticles)
+mps_bad_input_tests(badInputPostProcess mpsPostProcess GENERATOR mpsGenerateParticles)
+mps_bad_input_tests(badInputBodies mpsGenerateParticles TUTORIAL scottRussellWaveGenerator)
+mps_bad_input_tests(badInputMotion mpsFoam GENERATOR mpsGenerateParticles
+                    TUTORIAL scottRussellWaveGenerator)
 mps_bad_input_tests(badInputStudy mpsStudy)
 
 # The default tutorial generates, and ParaView's collection lists time 0.

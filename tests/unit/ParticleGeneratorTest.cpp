@@ -1,5 +1,6 @@
 #include "generation/ParticleGenerator.hpp"
 
+#include "IoTestSupport.hpp"
 #include "case/MpsSchemes.hpp"
 #include "case/TransportProperties.hpp"
 #include "core/Dictionary.hpp"
@@ -198,4 +199,68 @@ TEST(ParticleGenerator, AutoDummyLayersCompleteEveryWallNeighbourhoodForEveryKer
         }
     }
     Log::setQuiet(false);
+}
+
+namespace {
+
+// A 0.4 x 0.3 box (4 x 3 cells of 0.1) in a 1.0 x 0.6 tank, resting on the fluid at y = 0.2.
+const std::string withBody = R"(tank: {min: [0, 0], max: [1.0, 0.6]}
+fluid:
+  - {name: pool, min: [0, 0], max: [1.0, 0.3]}
+bodies:
+  box: {min: [0, 0.2], max: [0.4, 0.5], wallLayers: 1, dummyLayers: 1}
+)";
+
+} // namespace
+
+TEST(ParticleGenerator, BodyHasWallLayersDummiesInsideAndIsHollowBeyond) {
+    const auto g = generate(withBody);
+    ASSERT_TRUE(g.set.hasScalarField(bodyFieldName));
+    const auto& id = g.set.scalarField(bodyFieldName);
+    std::size_t moving = 0;
+    std::size_t bodyDummies = 0;
+    for (std::size_t k = 0; k < g.set.size(); ++k) {
+        const auto kind = g.set.kinds()[k];
+        const auto& x = g.set.positions()[k];
+        const bool inside = x.x() > 0 && x.x() < 0.4 && x.y() > 0.2 && x.y() < 0.5;
+        EXPECT_EQ(id[k] == 1.0, inside) << "body field marks exactly the body's particles";
+        EXPECT_EQ(kind == ParticleKind::movingBody, inside && kind != ParticleKind::dummy);
+        if (inside) {
+            // Depth in cells from the box faces: 1 = wall layer, 2 = dummy layer.
+            const double depth = std::min({x.x(), 0.4 - x.x(), x.y() - 0.2, 0.5 - x.y()}) / 0.1;
+            EXPECT_EQ(kind == ParticleKind::movingBody, depth < 1.0) << depth;
+            EXPECT_LT(depth, 2.0) << "deeper cells are left empty";
+            moving += kind == ParticleKind::movingBody;
+            bodyDummies += kind == ParticleKind::dummy;
+        }
+    }
+    // 4 x 3 cells: the outer ring holds 10, the inner 2 x 1 core 2, nothing deeper.
+    EXPECT_EQ(moving, 10u);
+    EXPECT_EQ(bodyDummies, 2u);
+    // The pool's 10 x 3 cells minus the 4 x 1 under the box's bottom row (y in 0.2..0.3).
+    EXPECT_EQ(g.set.count(ParticleKind::fluid), 26u);
+}
+
+TEST(ParticleGenerator, NoBodyNoBodyField) {
+    EXPECT_FALSE(generate(column).set.hasScalarField(bodyFieldName));
+}
+
+TEST(ParticleGenerator, BadBodiesAreReported) {
+    using mps::test::errorOf;
+    const std::string tank = "tank: {min: [0, 0], max: [1.0, 0.6]}\nfluid:\n  - {min: [0, 0], "
+                             "max: [1.0, 0.3]}\n";
+    auto message = errorOf([&] {
+        generate(tank + "bodies:\n  box: {min: [0.8, 0.2], max: [1.2, "
+                        "0.5]}\n");
+    });
+    EXPECT_NE(message.find("body 'box' spans"), std::string::npos) << message;
+    EXPECT_NE(message.find("outside the tank"), std::string::npos) << message;
+    EXPECT_NE(message.find("bodies.box.max"), std::string::npos) << message;
+    message = errorOf([&] {
+        generate(tank + "bodies:\n  a: {min: [0, 0.2], max: [0.4, 0.5]}\n  b: {min: [0.3, 0.2], "
+                        "max: [0.6, 0.5]}\n");
+    });
+    EXPECT_NE(message.find("body 'b' overlaps body 'a'"), std::string::npos) << message;
+    message = errorOf([&] { generate(tank + "bodies: [box]\n"); });
+    EXPECT_NE(message.find("one entry per body"), std::string::npos) << message;
 }

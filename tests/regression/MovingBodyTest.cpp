@@ -1,0 +1,98 @@
+// Moving bodies: the Scott Russell box on a coarse lattice, and a box pushed through still water.
+
+#include "ScratchCase.hpp"
+#include "motion/ScottRussellFall.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace mps;
+using mps::test::ScratchCase;
+
+namespace {
+
+// The tutorial at l0 = 0.03 m (the tank is a whole number of it), to 0.1 s.
+void makeTinyScottRussell(ScratchCase& c) {
+    c.edit("system/mpsSchemes.yaml", "particleSpacing: 0.013", "particleSpacing: 0.03");
+    c.edit("system/controlDict.yaml", "endTime: 0.7 ", "endTime: 0.1 ");
+    c.edit("system/controlDict.yaml", "writeInterval: 0.005 ", "writeInterval: 0.05 ");
+}
+
+// Fluid particles whose centre is inside the box [lo, hi] shrunk by `margin`.
+std::size_t fluidInside(const ParticleSet<2>& set, const Vector<2>& lo, const Vector<2>& hi,
+                        double margin) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        const auto& x = set.positions()[i];
+        n += set.kinds()[i] == ParticleKind::fluid && (x.array() > lo.array() + margin).all() &&
+             (x.array() < hi.array() - margin).all();
+    }
+    return n;
+}
+
+} // namespace
+
+TEST(ScottRussellRegression, BoxFollowsEq33AndLiftsTheWater) {
+    ScratchCase c(test::sourceDir() / "tutorials/scottRussellWaveGenerator");
+    makeTinyScottRussell(c);
+    c.generate();
+    ASSERT_EQ(c.solve(), 0);
+    const auto start = c.at(0.0);
+    const auto end = c.at(0.1);
+    ASSERT_EQ(start.size(), end.size());
+    const auto& id = end.scalarField(bodyFieldName);
+    const ScottRussellFall fall(0.21, 9.81, 1.03, 0.03);
+    const double drop = fall.height(0.1) - 0.21; // eq (33) from Y = D
+    std::size_t bodyParticles = 0;
+    double highest = 0.0;
+    for (std::size_t i = 0; i < end.size(); ++i) {
+        if (id[i] == 1.0) {
+            ++bodyParticles;
+            const Vector<2> expected = start.positions()[i] + Vector<2>(0.0, drop);
+            EXPECT_NEAR((end.positions()[i] - expected).norm(), 0.0, 1e-12) << i;
+        } else if (end.kinds()[i] == ParticleKind::fluid) {
+            highest = std::max(highest, end.positions()[i].y());
+        }
+    }
+    EXPECT_GT(bodyParticles, 0u);
+    // The box (bottom at D + drop, 0.3 m wide) holds no fluid: it pushed the water aside.
+    EXPECT_EQ(fluidInside(end, {0.0, 0.21 + drop}, {0.3, 0.61 + drop}, 0.0), 0u);
+    // The displaced water rises beside the box: above the still-water lattice top (the last
+    // row's centre at 0.195 m) by a good part of the 3.2 cm the box has sunk.
+    EXPECT_GT(highest, 0.195 + 0.01) << "drop " << drop;
+}
+
+TEST(MovingBody, BoxAtConstantSpeedPushesWaterWithoutAnyParticleCrossing) {
+    ScratchCase c(test::sourceDir() / "tutorials/scottRussellWaveGenerator");
+    makeTinyScottRussell(c);
+    c.edit("system/mpsSchemes.yaml", "particleSpacing: 0.03", "particleSpacing: 0.015");
+    c.edit("system/controlDict.yaml", "endTime: 0.1 ", "endTime: 0.3 ");
+    // A submerged 0.12 m square box towed to the right at 0.3 m/s through 0.21 m of water.
+    c.edit("system/generateParticlesDict.yaml", "min: [0.0, 0.21]      # bottom on the still water",
+           "min: [0.3, 0.045]");
+    c.edit("system/generateParticlesDict.yaml", "max: [0.3, 0.61]", "max: [0.42, 0.165]");
+    std::ofstream(c.dir() / "constant/dynamicMotion.yaml")
+        << "bodies:\n  box:\n    motion: {type: constant, velocity: [0.3, 0]}\n";
+    c.generate();
+    ASSERT_EQ(c.solve(), 0);
+    for (double t : {0.05, 0.1, 0.15, 0.2, 0.25, 0.3}) {
+        const auto set = c.at(t);
+        const double dx = 0.3 * t;
+        // No fluid centre inside the box's faces (the wall particles sit half a spacing inside).
+        EXPECT_EQ(fluidInside(set, {0.3 + dx, 0.045}, {0.42 + dx, 0.165}, 0.0), 0u) << t;
+    }
+    // The water ahead of the box moves with it.
+    const auto set = c.at(0.3);
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        const auto& x = set.positions()[i];
+        if (set.kinds()[i] == ParticleKind::fluid && x.x() > 0.51 && x.x() < 0.56 &&
+            x.y() > 0.045 && x.y() < 0.165) {
+            sum += set.velocities()[i].x();
+            ++count;
+        }
+    }
+    ASSERT_GT(count, 0);
+    EXPECT_GT(sum / count, 0.1) << "mean x-velocity of the water just ahead of the box";
+}
