@@ -39,16 +39,6 @@ double requireSpacing(const FunctionObjectContext& context, const std::string& n
     return context.particleSpacing;
 }
 
-std::unique_ptr<Kernel> readKernel(const Dictionary& dict) {
-    // Same two forms as mpsSchemes.yaml ("kernel: KF4" or "kernel: {type: KF1, alpha: 0.3}");
-    // default KF3: smooth and finite at r = 0, so a probe on a particle is not dominated by it.
-    const Dictionary coeffs = dict.modelCoeffs("kernel");
-    const auto& entry = dict.isDict("kernel")
-                            ? coeffs.select<Kernel::Registry>("type")
-                            : dict.selectOrDefault<Kernel::Registry>("kernel", "KF3");
-    return entry.factory(coeffs);
-}
-
 } // namespace
 
 template <int Dim>
@@ -56,7 +46,8 @@ PressureProbes<Dim>::PressureProbes(const std::string& name, const Dictionary& d
                                     const FunctionObjectContext& context)
     : FunctionObject<Dim>(name), probeNames_(readProbes<Dim>(dict, probes_)),
       radius_(dict.getOrDefault("radius", 2.1, Range::positive()) * requireSpacing(context, name)),
-      kernel_(readKernel(dict)),
+      // KF3 by default: smooth and finite at r = 0, so the particle itself does not dominate.
+      kernel_(Kernel::NewOrDefault(dict, "KF3")),
       csv_(CsvFile::postProcessingPath(context.caseDir, context.startTime, name), comments(),
            columnsOf(probeNames_)) {}
 

@@ -11,4 +11,13 @@ std::unique_ptr<Kernel> Kernel::New(const Dictionary& schemes) {
     return entry.factory(coeffs);
 }
 
+std::unique_ptr<Kernel> Kernel::NewOrDefault(const Dictionary& dict,
+                                             const std::string& defaultName) {
+    if (dict.found("kernel")) {
+        return New(dict);
+    }
+    return dict.selectOrDefault<Registry>("kernel", defaultName)
+        .factory(dict.modelCoeffs("kernel"));
+}
+
 } // namespace mps

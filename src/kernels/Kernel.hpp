@@ -32,6 +32,9 @@ public:
     //- Build from system/mpsSchemes.yaml: key `kernel` is either a name ("kernel: KF5") or a map
     //  ("kernel: {type: KF1, alpha: 0.3333}") whose other keys are that kernel's coefficients.
     static std::unique_ptr<Kernel> New(const Dictionary& schemes);
+    //- As New, with `defaultName` when the key is absent (function objects' smoothing kernels).
+    static std::unique_ptr<Kernel> NewOrDefault(const Dictionary& dict,
+                                                const std::string& defaultName);
 };
 
 } // namespace mps
