@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "functionObjects/CsvFile.hpp"
+#include "functionObjects/Gnuplot.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -69,15 +70,6 @@ int columnOf(const Header& h, const std::string& name, const fs::path& file) {
     return static_cast<int>(it - h.names.begin()) + 1;
 }
 
-// A gnuplot string literal (single quotes; a quote doubled).
-std::string literal(const std::string& text) {
-    std::string out = "'";
-    for (const char c : text) {
-        out += c == '\'' ? std::string("''") : std::string(1, c);
-    }
-    return out + "'";
-}
-
 } // namespace
 
 std::optional<CsvPlot> CsvPlot::read(const Dictionary& entry, const fs::path& caseDir,
@@ -133,17 +125,18 @@ std::optional<std::string> CsvPlot::draw(const fs::path& csv) const {
     }
     std::vector<std::string> curves;
     for (const int c : yColumns) {
-        curves.push_back(fmt::format("{} skip {} using {}:{} with lines linewidth 2 title {}",
-                                     literal(csv.filename().string()), table.skip, xColumn, c,
-                                     literal(table.names[static_cast<std::size_t>(c - 1)])));
+        curves.push_back(
+            fmt::format("{} skip {} using {}:{} with lines linewidth 2 title {}",
+                        gnuplot::literal(csv.filename().string()), table.skip, xColumn, c,
+                        gnuplot::literal(table.names[static_cast<std::size_t>(c - 1)])));
     }
     for (const auto& ref : references) {
         const Header h = readHeader(ref.file);
         curves.push_back(
             fmt::format("{} skip {} using ({}*${}):({}*${}) with points pointtype 7 title {}",
-                        literal(fs::absolute(ref.file).string()), h.skip, ref.scaleX,
+                        gnuplot::literal(fs::absolute(ref.file).string()), h.skip, ref.scaleX,
                         columnOf(h, ref.x, ref.file), ref.scaleY, columnOf(h, ref.y, ref.file),
-                        literal(ref.title)));
+                        gnuplot::literal(ref.title)));
     }
     const fs::path script = fs::path(csv).replace_extension(".gp");
     const fs::path png = fs::path(csv).replace_extension(".png");
@@ -151,29 +144,20 @@ std::optional<std::string> CsvPlot::draw(const fs::path& csv) const {
         std::ofstream out(script);
         out << "# " << title << " (gnuplot " << script.filename().string()
             << " in this folder redraws " << png.filename().string() << ")\n"
-            << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { set terminal pngcairo size 900,600 "
-               "noenhanced } else { set terminal png size 900,600 noenhanced }\n"
-            << "set output " << literal(png.filename().string()) << "\n"
+            << gnuplot::pngTerminal(900, 600) << "\n"
+            << "set output " << gnuplot::literal(png.filename().string()) << "\n"
             << "set datafile separator ','\nset grid\nset key outside below\n"
-            << "set title " << literal(title) << "\n"
-            << "set xlabel " << literal(table.names[static_cast<std::size_t>(xColumn - 1)]) << "\n"
+            << "set title " << gnuplot::literal(title) << "\n"
+            << "set xlabel " << gnuplot::literal(table.names[static_cast<std::size_t>(xColumn - 1)])
+            << "\n"
             << "plot ";
         for (std::size_t k = 0; k < curves.size(); ++k) {
             out << (k ? ", \\\n     " : "") << curves[k];
         }
         out << "\n";
     }
-    std::string folder = "'";
-    for (const char c : csv.parent_path().string()) {
-        folder += c == '\'' ? std::string("'\\''") : std::string(1, c); // for /bin/sh
-    }
-    folder += "'";
-    const std::string command = "cd " + folder +
-                                " && command -v gnuplot > /dev/null 2>&1 && gnuplot " +
-                                script.filename().string() + " > /dev/null 2>&1";
-    if (std::system(command.c_str()) != 0) {
-        return "gnuplot is missing or failed (Debian package gnuplot-nox); the script is " +
-               script.string();
+    if (auto failure = gnuplot::run(script)) {
+        return failure;
     }
     return std::nullopt;
 }

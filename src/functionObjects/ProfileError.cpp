@@ -42,24 +42,6 @@ std::string referenceName(const Dictionary& dict) {
     return name;
 }
 
-template <int Dim>
-std::vector<double> readTimes(const Dictionary& dict) {
-    auto times = dict.getOrDefault<std::vector<double>>("times", {});
-    if (dict.found("times") && times.empty()) {
-        dict.fail("times", "an empty list: give at least one time, or leave 'times' out to "
-                           "evaluate every execution");
-    }
-    std::sort(times.begin(), times.end());
-    for (std::size_t k = 1; k < times.size(); ++k) {
-        if (ProfileError<Dim>::matches(times[k], times[k - 1])) {
-            dict.fail("times", fmt::format("times {} and {} are the same within the matching "
-                                           "tolerance 1e-9 max(1, t)",
-                                           times[k - 1], times[k]));
-        }
-    }
-    return times;
-}
-
 } // namespace
 
 template <int Dim>
@@ -67,8 +49,8 @@ ProfileError<Dim>::ProfileError(const std::string& name, const Dictionary& dict,
                                 const FunctionObjectContext& context)
     : FunctionObject<Dim>(name), referenceName_(referenceName(dict)),
       heights_(readProfile<Dim>(dict, context.caseDir / referenceName_, points_)),
-      maxHeight_(*std::max_element(heights_.begin(), heights_.end())), times_(readTimes<Dim>(dict)),
-      done_(times_.size(), 0), surface_(dict, context, name),
+      maxHeight_(*std::max_element(heights_.begin(), heights_.end())),
+      times_(dict, fmt::format("'{}' (profileError)", name)), surface_(dict, context, name),
       csv_(CsvFile::postProcessingPath(context.caseDir, context.startTime, name), comments(),
            {{"time", "s"},
             {"maxAbsError", "m"},
@@ -77,39 +59,8 @@ ProfileError<Dim>::ProfileError(const std::string& name, const Dictionary& dict,
             {"points", "-"}}) {}
 
 template <int Dim>
-ProfileError<Dim>::~ProfileError() {
-    std::vector<std::string> missed;
-    for (std::size_t k = 0; k < times_.size(); ++k) {
-        if (!done_[k] && times_[k] >= firstTime_ && times_[k] <= lastTime_) {
-            missed.push_back(CsvFile::formatNumber(times_[k]));
-        }
-    }
-    if (!missed.empty()) {
-        Log::warning("function object '{}' (profileError): no execution at the requested "
-                     "time(s) {} although the run passed them; request written times (or "
-                     "times the solver lands on)",
-                     this->name(), joined(missed));
-    }
-}
-
-template <int Dim>
 bool ProfileError<Dim>::matches(double time, double requested) {
-    return std::abs(time - requested) <= 1e-9 * std::max(1.0, std::abs(requested));
-}
-
-template <int Dim>
-bool ProfileError<Dim>::due(double time) {
-    if (times_.empty()) {
-        return true;
-    }
-    bool any = false;
-    for (std::size_t k = 0; k < times_.size(); ++k) {
-        if (!done_[k] && matches(time, times_[k])) {
-            done_[k] = 1;
-            any = true;
-        }
-    }
-    return any;
+    return RequestedTimes::matches(time, requested);
 }
 
 template <int Dim>
@@ -131,17 +82,7 @@ std::vector<std::string> ProfileError<Dim>::comments() const {
     for (const auto& line : surface_.describe()) {
         lines.push_back(line);
     }
-    if (times_.empty()) {
-        lines.push_back("evaluated at every execution");
-    } else {
-        std::vector<std::string> t;
-        for (double v : times_) {
-            t.push_back(CsvFile::formatNumber(v));
-        }
-        lines.push_back(fmt::format("evaluated once at each of the times {} s (matched within "
-                                    "1e-9 max(1, t))",
-                                    joined(t)));
-    }
+    lines.push_back(times_.describe());
     return lines;
 }
 
@@ -170,9 +111,7 @@ typename ProfileError<Dim>::Errors ProfileError<Dim>::measure(const ParticleSet<
 
 template <int Dim>
 void ProfileError<Dim>::execute(const ParticleSet<Dim>& set, double time) {
-    firstTime_ = std::min(firstTime_, time);
-    lastTime_ = std::max(lastTime_, time);
-    if (!due(time)) {
+    if (!times_.due(time)) {
         return;
     }
     const Errors e = measure(set);

@@ -2,6 +2,7 @@
 
 #include "functionObjects/CsvFile.hpp"
 #include "functionObjects/FunctionObject.hpp"
+#include "functionObjects/RequestedTimes.hpp"
 #include "functionObjects/WaveGauge.hpp"
 
 #include <limits>
@@ -38,8 +39,6 @@ public:
 
     ProfileError(const std::string& name, const Dictionary& dict,
                  const FunctionObjectContext& context);
-    //- Warns about requested times inside the executed time range that no execution matched.
-    ~ProfileError() override;
 
     ProfileError(const ProfileError&) = delete;
     ProfileError& operator=(const ProfileError&) = delete;
@@ -59,18 +58,13 @@ public:
 
 private:
     std::vector<std::string> comments() const;
-    //- Should the execution at `time` be evaluated? Marks the requested times it matches.
-    bool due(double time);
 
     std::string referenceName_; // as written, relative to the case directory
     // Declared (so constructed) before heights_, which is read together with it.
     std::vector<Horizontal> points_;
     std::vector<double> heights_;
-    double maxHeight_;          // max_k y_k, the denominator of maxRelError
-    std::vector<double> times_; // sorted; empty: every execution
-    std::vector<char> done_;    // done_[k]: times_[k] was evaluated
-    double firstTime_ = std::numeric_limits<double>::infinity(); // range of executed times
-    double lastTime_ = -std::numeric_limits<double>::infinity();
+    double maxHeight_; // max_k y_k, the denominator of maxRelError
+    RequestedTimes times_;
     typename WaveGauge<Dim>::Surface surface_;
     std::vector<double> computed_;
     CsvFile csv_;

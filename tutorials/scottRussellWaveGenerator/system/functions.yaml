@@ -19,3 +19,8 @@ functions:
     # Table 3 at t = 0.285 s (our reading of Figure 9, docs/validation.md): H = crestHeight,
     # R = crestDistance, h = tipHeight, B = halfHeightDistance; the wave amplitude and the
     # vortex position at 0.7 s: amplitude, vortexDistance.
+  pressureField:
+    type: fieldSnapshot      # pictures of the pressure (the seed's Figures 10-11)
+    field: pressure
+    times: [0.285, 0.42, 0.7]
+    range: [0, 3000]         # [Pa]: the same colour scale for every run
