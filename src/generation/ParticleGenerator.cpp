@@ -101,6 +101,7 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
                              : InitialPressure::hydrostatic;
 
         checkInsideTank(b, *block.region, "fluid block", block.name);
+        block.wave = readSolitaryWave(b, block);
         if (block.pressure == InitialPressure::hydrostatic) {
             Vector<Dim> down = Vector<Dim>::Zero();
             down[Dim - 1] = -1.0;
@@ -113,6 +114,52 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
         blocks_.push_back(std::move(block));
     }
     readBodies(dict);
+}
+
+template <int Dim>
+std::optional<SolitaryWave>
+ParticleGenerator<Dim>::readSolitaryWave(const Dictionary& b, const FluidBlock& block) const {
+    if (!b.found("solitaryWave")) {
+        return std::nullopt;
+    }
+    const Dictionary w = b.subDict("solitaryWave");
+    const Vector<Dim> lo = block.region->lowerBound();
+    const Vector<Dim> hi = block.region->upperBound();
+    const double depth = hi[Dim - 1] - lo[Dim - 1];
+    const double amplitude = w.get("amplitude", Range::above(0.0));
+    if (amplitude > SolitaryWave::breakingRatio * depth) {
+        w.fail("amplitude", fmt::format("amplitude {} m is above {} D = {:.6g} m (D = {} m, the "
+                                        "block's height): such a solitary wave breaks (McCowan "
+                                        "1894)",
+                                        amplitude, SolitaryWave::breakingRatio,
+                                        SolitaryWave::breakingRatio * depth, depth));
+    }
+    const double crest = w.get<double>("crest");
+    if (crest < lo[0] || crest > hi[0]) {
+        w.fail("crest", fmt::format("the crest x = {} m is not inside fluid block '{}' ({} to {} "
+                                    "m along x): the wave must start in the water",
+                                    crest, block.name, lo[0], hi[0]));
+    }
+    if (hi[Dim - 1] + amplitude > tank_.max[Dim - 1]) {
+        w.fail("amplitude", fmt::format("the crest at {} m is above the tank's walls ({} m)",
+                                        hi[Dim - 1] + amplitude, tank_.max[Dim - 1]));
+    }
+    return SolitaryWave(amplitude, depth, crest, transport_.g.norm());
+}
+
+template <int Dim>
+bool ParticleGenerator<Dim>::holds(const FluidBlock& block, const Vector<Dim>& x) {
+    if (!block.wave) {
+        return block.region->contains(x);
+    }
+    const Vector<Dim> lo = block.region->lowerBound();
+    const Vector<Dim> hi = block.region->upperBound();
+    for (int d = 0; d < Dim - 1; ++d) {
+        if (x[d] < lo[d] || x[d] > hi[d]) {
+            return false;
+        }
+    }
+    return x[Dim - 1] >= lo[Dim - 1] && x[Dim - 1] <= hi[Dim - 1] + block.wave->elevation(x[0]);
 }
 
 template <int Dim>
@@ -248,7 +295,7 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
         std::vector<typename LatticeBox<Dim>::Cell> cells;
         std::size_t carved = 0;
         in.forEach([&](const auto& c) {
-            if (block.region->contains(cellCentre(c))) {
+            if (holds(block, cellCentre(c))) {
                 if (inBody(c)) {
                     ++carved; // a body displaces the fluid it is placed in
                 } else {
@@ -276,12 +323,21 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
             top = std::max(top, cellCentre(c)[Dim - 1] + 0.5 * spacing_);
         }
         const double rhoG = transport_.rho * transport_.g.norm();
+        const double bed = block.region->lowerBound()[Dim - 1];
         for (const auto& c : cells) {
             const Vector<Dim> x = cellCentre(c);
-            // Hydrostatic start: p = rho |g| (surface - z), surface at the block's top face.
-            const double p =
-                block.pressure == InitialPressure::hydrostatic ? rhoG * (top - x[Dim - 1]) : 0.0;
-            set.add(ParticleKind::fluid, x, block.velocity, p);
+            Vector<Dim> u = block.velocity;
+            double surface = top; // the block's top face
+            if (block.wave) {
+                surface = block.region->upperBound()[Dim - 1] + block.wave->elevation(x[0]);
+                u[0] += block.wave->horizontalVelocity(x[0]);
+                u[Dim - 1] += block.wave->verticalVelocity(x[0], x[Dim - 1] - bed);
+            }
+            // Hydrostatic start: p = rho |g| (surface - z).
+            const double p = block.pressure == InitialPressure::hydrostatic
+                                 ? rhoG * (surface - x[Dim - 1])
+                                 : 0.0;
+            set.add(ParticleKind::fluid, x, u, p);
         }
         Log::info("fluid block '{}': {} particles", block.name, cells.size());
     }

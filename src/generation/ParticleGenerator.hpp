@@ -4,9 +4,11 @@
 #include "case/TransportProperties.hpp"
 #include "generation/FluidRegion.hpp"
 #include "generation/LatticeBox.hpp"
+#include "motion/SolitaryWave.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,10 @@ public:
         std::unique_ptr<FluidRegion<Dim>> region;
         Vector<Dim> velocity;
         InitialPressure pressure = InitialPressure::hydrostatic;
+        //- A solitary wave on the block (`solitaryWave: {amplitude, crest}`): the block is the
+        //  still water, D its height; the surface is raised by eq (34) and the particles get
+        //  the wave's velocity (SolitaryWave) and the hydrostatic pressure under the surface.
+        std::optional<SolitaryWave> wave;
     };
 
     //- A prescribed moving body (moved by constant/dynamicMotion.yaml): the lattice cells inside
@@ -73,6 +79,11 @@ public:
 
 private:
     Vector<Dim> cellCentre(const typename LatticeBox<Dim>::Cell& c) const;
+    //- Read a block's `solitaryWave`, checked against the block and the tank.
+    std::optional<SolitaryWave> readSolitaryWave(const Dictionary& b,
+                                                 const FluidBlock& block) const;
+    //- Is x fluid of the block (inside its region, or under its solitary wave's surface)?
+    static bool holds(const FluidBlock& block, const Vector<Dim>& x);
     //- Append the wall and dummy layers around the tank interior.
     void addWalls(ParticleSet<Dim>& set) const;
     //- Fail at dict's min or max when the region leaves the tank.

@@ -6,9 +6,11 @@
 #include "core/Dictionary.hpp"
 #include "core/Log.hpp"
 #include "generation/NumberDensityReport.hpp"
+#include "motion/SolitaryWave.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <map>
 #include <set>
 
 using namespace mps;
@@ -263,4 +265,66 @@ TEST(ParticleGenerator, BadBodiesAreReported) {
     EXPECT_NE(message.find("body 'b' overlaps body 'a'"), std::string::npos) << message;
     message = errorOf([&] { generate(tank + "bodies: [box]\n"); });
     EXPECT_NE(message.find("one entry per body"), std::string::npos) << message;
+}
+
+namespace {
+
+// Still water 0.2 m deep on l0 = 0.01 m, a solitary wave of 0.06 m with its crest at 1.0 m.
+const std::string solitary = R"(tank: {min: [0, 0], max: [3.0, 0.4]}
+fluid:
+  - name: channel
+    min: [0, 0]
+    max: [3.0, 0.2]
+    solitaryWave: {amplitude: 0.06, crest: 1.0}
+)";
+
+} // namespace
+
+TEST(ParticleGenerator, SolitaryWaveSurfaceAndVelocityFollowEqs34To36) {
+    const auto g = generate(solitary, 0.01);
+    const SolitaryWave wave(0.06, 0.2, 1.0, 10.0); // g = 10 in these tests
+    std::map<long, double> top;                    // column -> highest particle centre
+    for (std::size_t k = 0; k < g.set.size(); ++k) {
+        if (g.set.kinds()[k] != ParticleKind::fluid) {
+            continue;
+        }
+        const auto& x = g.set.positions()[k];
+        const long column = std::lround(x.x() / 0.01 - 0.5);
+        top[column] = std::max(top.count(column) ? top[column] : -1.0, x.y());
+        // The velocity of the wave at the particle, exactly.
+        EXPECT_DOUBLE_EQ(g.set.velocities()[k].x(), wave.horizontalVelocity(x.x()));
+        EXPECT_DOUBLE_EQ(g.set.velocities()[k].y(), wave.verticalVelocity(x.x(), x.y()));
+        // Hydrostatic under the raised surface.
+        EXPECT_NEAR(g.set.pressure()[k], 1000.0 * 10.0 * (0.2 + wave.elevation(x.x()) - x.y()),
+                    1e-9);
+    }
+    ASSERT_EQ(top.size(), 300u);
+    for (const auto& [column, y] : top) {
+        // The column holds the cells whose centre is under the surface: its top face (centre
+        // + l0/2) is within half a spacing of 0.2 + eta (eq 34) at the column's centre.
+        const double x = (static_cast<double>(column) + 0.5) * 0.01;
+        EXPECT_NEAR(y + 0.005, 0.2 + wave.elevation(x), 0.005 + 1e-12) << "x = " << x;
+    }
+    // Eq (35) and (36): l = (4 D^3 / 3 A)^(1/2), V = sqrt(g D) (1 + A / 2 D).
+    EXPECT_NEAR(wave.length(), std::sqrt(4 * 0.008 / 0.18), 1e-15);
+    EXPECT_NEAR(wave.speed(), std::sqrt(2.0) * 1.15, 1e-15);
+}
+
+TEST(ParticleGenerator, BadSolitaryWavesAreReported) {
+    using mps::test::errorOf;
+    const auto with = [](const std::string& wave) {
+        return "tank: {min: [0, 0], max: [3.0, 0.3]}\nfluid:\n  - {name: channel, min: [0, 0], "
+               "max: [3.0, 0.2], solitaryWave: " +
+               wave + "}\n";
+    };
+    auto message = errorOf([&] { generate(with("{amplitude: 0.16, crest: 1}"), 0.01); });
+    EXPECT_NE(message.find("amplitude 0.16 m is above 0.78 D = 0.156 m"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("breaks"), std::string::npos) << message;
+    message = errorOf([&] { generate(with("{amplitude: 0.05, crest: 3.5}"), 0.01); });
+    EXPECT_NE(message.find("the crest x = 3.5 m is not inside fluid block 'channel'"),
+              std::string::npos)
+        << message;
+    message = errorOf([&] { generate(with("{amplitude: 0.12, crest: 1}"), 0.01); });
+    EXPECT_NE(message.find("above the tank's walls"), std::string::npos) << message;
 }
