@@ -180,26 +180,33 @@ void ParticleGenerator<Dim>::checkInsideTank(const Dictionary& dict, const Fluid
 
 template <int Dim>
 void ParticleGenerator<Dim>::readBodies(const Dictionary& dict) {
-    if (!dict.found("bodies")) {
-        return;
-    }
-    if (!dict.isDict("bodies")) {
-        dict.fail("bodies", "expected one entry per body: 'name: {type: box, min: [..], max: "
-                            "[..]}'");
-    }
-    const Dictionary bodies = dict.subDict("bodies");
-    for (const auto& name : bodies.keys()) {
-        const Dictionary b = bodies.subDict(name);
-        Body body;
-        body.name = name;
-        body.location = b.location();
-        body.region =
-            b.selectOrDefault<typename FluidRegion<Dim>::Registry>("type", "box").factory(b);
-        body.wallLayers = b.getIntOrDefault("wallLayers", tank_.wallLayers, Range::closed(1, 10));
-        body.dummyLayers =
-            b.getIntOrDefault("dummyLayers", tank_.dummyLayers, Range::closed(0, 10));
-        checkInsideTank(b, *body.region, "body", name);
-        bodies_.push_back(std::move(body));
+    // `bodies` move (constant/dynamicMotion.yaml); `solids` are fixed walls (a ramp, a step).
+    for (const bool moving : {true, false}) {
+        const std::string key = moving ? "bodies" : "solids";
+        if (!dict.found(key)) {
+            continue;
+        }
+        if (!dict.isDict(key)) {
+            dict.fail(key, fmt::format("expected one entry per {}: 'name: {{type: box, min: [..], "
+                                       "max: [..]}}'",
+                                       moving ? "body" : "solid"));
+        }
+        const Dictionary list = dict.subDict(key);
+        for (const auto& name : list.keys()) {
+            const Dictionary b = list.subDict(name);
+            Body body;
+            body.name = name;
+            body.location = b.location();
+            body.moving = moving;
+            body.region =
+                b.selectOrDefault<typename FluidRegion<Dim>::Registry>("type", "box").factory(b);
+            body.wallLayers =
+                b.getIntOrDefault("wallLayers", tank_.wallLayers, Range::closed(1, 10));
+            body.dummyLayers =
+                b.getIntOrDefault("dummyLayers", tank_.dummyLayers, Range::closed(0, 10));
+            checkInsideTank(b, *body.region, moving ? "body" : "solid", name);
+            bodies_.push_back(std::move(body));
+        }
     }
 }
 
@@ -211,8 +218,7 @@ bool ParticleGenerator<Dim>::inBody(const typename LatticeBox<Dim>::Cell& c) con
 }
 
 template <int Dim>
-long ParticleGenerator<Dim>::depthInside(const FluidRegion<Dim>& region,
-                                         const typename LatticeBox<Dim>::Cell& c,
+long ParticleGenerator<Dim>::depthInside(const Body& body, const typename LatticeBox<Dim>::Cell& c,
                                          long limit) const {
     long depth = limit + 1;
     LatticeBox<Dim> around;
@@ -220,8 +226,14 @@ long ParticleGenerator<Dim>::depthInside(const FluidRegion<Dim>& region,
         around.lower[d] = c[d] - limit;
         around.upper[d] = c[d] + limit + 1;
     }
+    const auto& in = tank_.interior;
     around.forEach([&](const auto& o) {
-        if (!region.contains(cellCentre(o))) {
+        // A fixed solid continues into the tank's walls: its depth counts from the water side.
+        bool inWalls = false;
+        for (int d = 0; d < Dim; ++d) {
+            inWalls = inWalls || o[d] < in.lower[d] || o[d] >= in.upper[d];
+        }
+        if (!body.region->contains(cellCentre(o)) && !(inWalls && !body.moving)) {
             depth = std::min(depth, (o - c).cwiseAbs().maxCoeff());
         }
     });
@@ -233,10 +245,15 @@ void ParticleGenerator<Dim>::addBodies(ParticleSet<Dim>& set) const {
     if (bodies_.empty()) {
         return;
     }
-    auto& id = set.addScalarField(bodyFieldName, 0.0);
+    const bool anyMoving =
+        std::any_of(bodies_.begin(), bodies_.end(), [](const Body& b) { return b.moving; });
+    std::vector<double>* id = anyMoving ? &set.addScalarField(bodyFieldName, 0.0) : nullptr;
+    int movingBodies = 0;
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
         const auto& body = bodies_[b];
         const long layers = body.wallLayers + body.dummyLayers;
+        movingBodies += body.moving;
+        const char* what = body.moving ? "body" : "solid";
         std::size_t walls = 0;
         std::size_t dummies = 0;
         tank_.interior.forEach([&](const auto& c) {
@@ -246,28 +263,32 @@ void ParticleGenerator<Dim>::addBodies(ParticleSet<Dim>& set) const {
             }
             for (std::size_t other = 0; other < b; ++other) {
                 if (bodies_[other].region->contains(x)) {
-                    throw Error(fmt::format("{}: body '{}' overlaps body '{}' ({}) at {}",
-                                            body.location, body.name, bodies_[other].name,
-                                            bodies_[other].location, vectorText(x)));
+                    throw Error(
+                        fmt::format("{}: {} '{}' overlaps {} '{}' ({}) at {}", body.location, what,
+                                    body.name, bodies_[other].moving ? "body" : "solid",
+                                    bodies_[other].name, bodies_[other].location, vectorText(x)));
                 }
             }
-            const long depth = depthInside(*body.region, c, layers);
+            const long depth = depthInside(body, c, layers);
             if (depth > layers) {
                 return; // hollow: deeper than any neighbourhood reaches
             }
             const bool wall = depth <= body.wallLayers;
-            set.add(wall ? ParticleKind::movingBody : ParticleKind::dummy, x);
-            id.back() = static_cast<double>(b + 1);
+            const auto wallKind = body.moving ? ParticleKind::movingBody : ParticleKind::wall;
+            set.add(wall ? wallKind : ParticleKind::dummy, x);
+            if (body.moving) {
+                id->back() = static_cast<double>(movingBodies);
+            }
             ++(wall ? walls : dummies);
         });
         if (walls == 0) {
-            throw Error(fmt::format("{}: body '{}' holds no particle: it is smaller than one "
+            throw Error(fmt::format("{}: {} '{}' holds no particle: it is smaller than one "
                                     "particle spacing ({})",
-                                    body.location, body.name, spacing_));
+                                    body.location, what, body.name, spacing_));
         }
-        Log::info("body '{}' (body {}): {} moving wall particles in {} layers, {} dummy "
-                  "particles in {} layers",
-                  body.name, b + 1, walls, body.wallLayers, dummies, body.dummyLayers);
+        Log::info("{} '{}': {} {}wall particles in {} layers, {} dummy particles in {} layers",
+                  what, body.name, walls, body.moving ? "moving " : "", body.wallLayers, dummies,
+                  body.dummyLayers);
     }
 }
 

@@ -55,6 +55,7 @@ public:
         std::unique_ptr<FluidRegion<Dim>> region;
         int wallLayers = 2;
         int dummyLayers = 0;
+        bool moving = true; // false: a fixed solid (`solids`: a ramp, a step), wall particles
     };
 
     ParticleGenerator(const Dictionary& dict, const MpsSchemes<Dim>& schemes,
@@ -89,7 +90,7 @@ private:
     //- Fail at dict's min or max when the region leaves the tank.
     void checkInsideTank(const Dictionary& dict, const FluidRegion<Dim>& region,
                          const std::string& what, const std::string& name) const;
-    //- Read `bodies` (name -> region and layers), checked against the tank and each other.
+    //- Read `bodies` and `solids` (name -> region and layers), checked against the tank.
     void readBodies(const Dictionary& dict);
     //- Append the bodies' particles and the "body" field (only when there are bodies).
     void addBodies(ParticleSet<Dim>& set) const;
@@ -97,8 +98,8 @@ private:
     bool inBody(const typename LatticeBox<Dim>::Cell& c) const;
     //- Chebyshev distance (in cells) from c to the nearest cell outside the region, if it is
     //  at most `limit`; limit + 1 otherwise.
-    long depthInside(const FluidRegion<Dim>& region, const typename LatticeBox<Dim>::Cell& c,
-                     long limit) const;
+    //  A fixed solid continues into the tank's walls (its depth counts from the water side).
+    long depthInside(const Body& body, const typename LatticeBox<Dim>::Cell& c, long limit) const;
 
     double spacing_;
     Tank tank_;

@@ -265,6 +265,19 @@ TEST(ParticleGenerator, BadBodiesAreReported) {
     EXPECT_NE(message.find("body 'b' overlaps body 'a'"), std::string::npos) << message;
     message = errorOf([&] { generate(tank + "bodies: [box]\n"); });
     EXPECT_NE(message.find("one entry per body"), std::string::npos) << message;
+    message = errorOf(
+        [&] { generate(tank + "solids:\n  ramp: {type: polygon, vertices: [[0, 0], [1, 0]]}\n"); });
+    EXPECT_NE(message.find("a polygon needs at least 3 vertices, got 2"), std::string::npos)
+        << message;
+    message = errorOf([&] {
+        generate(tank + "solids:\n  ramp: {type: polygon, vertices: [[0, 0], [0.5, 0], [1, 0]]}\n");
+    });
+    EXPECT_NE(message.find("no area"), std::string::npos) << message;
+    message = errorOf([&] {
+        generate(tank +
+                 "solids:\n  ramp: {type: polygon, vertices: [[0, 0], [1.5, 0], [1.5, 0.3]]}\n");
+    });
+    EXPECT_NE(message.find("solid 'ramp' spans"), std::string::npos) << message;
 }
 
 namespace {
@@ -327,4 +340,47 @@ TEST(ParticleGenerator, BadSolitaryWavesAreReported) {
         << message;
     message = errorOf([&] { generate(with("{amplitude: 0.12, crest: 1}"), 0.01); });
     EXPECT_NE(message.find("above the tank's walls"), std::string::npos) << message;
+}
+
+TEST(ParticleGenerator, FixedSolidRampIsLayeredFromTheWaterSide) {
+    // A ramp rising to the right wall: triangle (0.4, 0) - (1.0, 0) - (1.0, 0.3), l0 = 0.1.
+    const auto g = generate(R"(tank: {min: [0, 0], max: [1.0, 0.6]}
+fluid:
+  - {name: pool, min: [0, 0], max: [1.0, 0.4]}
+solids:
+  ramp: {type: polygon, vertices: [[0.4, 0], [1.0, 0], [1.0, 0.3]], wallLayers: 1, dummyLayers: 1}
+)");
+    EXPECT_FALSE(g.set.hasScalarField(bodyFieldName)) << "a fixed solid is not a moving body";
+    const auto inRamp = [](double x, double y) { return y < 0.5 * (x - 0.4) && x < 1.0 && y > 0; };
+    // Chebyshev distance in cells to the nearest interior cell outside the ramp.
+    const auto depth = [&](double x, double y) {
+        int best = 99;
+        for (int i = 0; i < 10; ++i) {
+            for (int j = 0; j < 6; ++j) {
+                const double cx = (i + 0.5) * 0.1;
+                const double cy = (j + 0.5) * 0.1;
+                if (!inRamp(cx, cy)) {
+                    best = std::min(best, static_cast<int>(std::lround(
+                                              std::max(std::abs(cx - x), std::abs(cy - y)) / 0.1)));
+                }
+            }
+        }
+        return best;
+    };
+    std::size_t rampWalls = 0;
+    std::size_t rampDummies = 0;
+    for (std::size_t k = 0; k < g.set.size(); ++k) {
+        const auto& x = g.set.positions()[k];
+        if (!inRamp(x.x(), x.y())) {
+            continue;
+        }
+        const auto kind = g.set.kinds()[k];
+        EXPECT_NE(kind, ParticleKind::fluid) << "fluid inside the ramp at " << x.transpose();
+        EXPECT_EQ(kind == ParticleKind::wall, depth(x.x(), x.y()) == 1) << x.transpose();
+        EXPECT_LE(depth(x.x(), x.y()), 2) << "deeper cells stay empty";
+        rampWalls += kind == ParticleKind::wall;
+        rampDummies += kind == ParticleKind::dummy;
+    }
+    EXPECT_GT(rampWalls, 0u);
+    EXPECT_GT(rampDummies, 0u);
 }
