@@ -40,6 +40,11 @@ add_test(NAME tutorial.damBreak.generate
 add_test(NAME tutorial.damBreak.compareFront
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkCompareFront ${PROJECT_SOURCE_DIR}/tutorials/damBreak)
 
+# The Scott Russell validation script: Table 3, amplitude, vortex and KdV on synthetic tables.
+add_test(NAME tutorial.scottRussell.table3
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTable3
+            ${PROJECT_SOURCE_DIR}/tutorials/scottRussellWaveGenerator)
+
 # SIGTERM stops a run cleanly with its state written.
 add_test(NAME solver.stopOnSignal
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkSignal $<TARGET_FILE:mpsFoam>
