@@ -1,10 +1,13 @@
 #pragma once
 
 #include "core/Dictionary.hpp"
+#include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <fmt/core.h>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +22,16 @@ struct FunctionObjectContext {
     double particleSpacing = 0.0; // l0 [m]
     double rho = 1000.0;
     double gravity = 9.81; // |g|
+
+    //- l0, checked (> 0 and finite: lengths given in spacings are scaled by it); `owner` names
+    //  the function object in the error ("'probes' (pressureProbes)").
+    double spacing(const std::string& owner) const {
+        if (!(particleSpacing > 0.0) || !std::isfinite(particleSpacing)) {
+            throw Error(fmt::format("function object {}: particle spacing {} must be > 0", owner,
+                                    particleSpacing));
+        }
+        return particleSpacing;
+    }
 };
 
 //- A measurement taken while the solver runs (and, later, after the fact by mpsPostProcess),

@@ -18,16 +18,6 @@ std::string number(double v) {
     return fmt::format("{:.10g}", v);
 }
 
-//- l0, checked: radius and band are given in spacings.
-double spacingOf(const FunctionObjectContext& context, const std::string& name) {
-    if (!(context.particleSpacing > 0.0) || !std::isfinite(context.particleSpacing)) {
-        throw Error(fmt::format("function object '{}' (pressureNoise): particle spacing {} must "
-                                "be > 0",
-                                name, context.particleSpacing));
-    }
-    return context.particleSpacing;
-}
-
 //- rho |g|, checked: the relative noise and the hydrostatic reference are measured in it.
 double rhoGOf(const FunctionObjectContext& context, const std::string& name) {
     const double rhoG = context.rho * context.gravity;
@@ -44,8 +34,8 @@ double rhoGOf(const FunctionObjectContext& context, const std::string& name) {
 template <int Dim>
 PressureNoise<Dim>::PressureNoise(const std::string& name, const Dictionary& dict,
                                   const FunctionObjectContext& context)
-    : FunctionObject<Dim>(name), spacing_(spacingOf(context, name)), rhoG_(rhoGOf(context, name)),
-      depth_(dict.get("depth", Range::positive())),
+    : FunctionObject<Dim>(name), spacing_(context.spacing("'" + name + "' (pressureNoise)")),
+      rhoG_(rhoGOf(context, name)), depth_(dict.get("depth", Range::positive())),
       radius_(dict.getOrDefault("radius", 2.1, Range::positive()) * spacing_),
       bottom_(dict.getOrDefault<double>("bottom", 0.0)),
       band_(dict.getOrDefault("band", 1.5, Range::positive()) * spacing_),

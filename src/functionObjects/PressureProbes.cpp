@@ -31,21 +31,14 @@ std::vector<std::string> readProbes(const Dictionary& dict, std::vector<Vector<D
     return names;
 }
 
-double requireSpacing(const FunctionObjectContext& context, const std::string& name) {
-    if (!(context.particleSpacing > 0.0)) {
-        throw Error(fmt::format("function object '{}': particle spacing {} must be > 0", name,
-                                context.particleSpacing));
-    }
-    return context.particleSpacing;
-}
-
 } // namespace
 
 template <int Dim>
 PressureProbes<Dim>::PressureProbes(const std::string& name, const Dictionary& dict,
                                     const FunctionObjectContext& context)
     : FunctionObject<Dim>(name), probeNames_(readProbes<Dim>(dict, probes_)),
-      radius_(dict.getOrDefault("radius", 2.1, Range::positive()) * requireSpacing(context, name)),
+      radius_(dict.getOrDefault("radius", 2.1, Range::positive()) *
+              context.spacing("'" + name + "' (pressureProbes)")),
       // KF3 by default: smooth and finite at r = 0, so the particle itself does not dominate.
       kernel_(Kernel::NewOrDefault(dict, "KF3")),
       csv_(CsvFile::postProcessingPath(context.caseDir, context.startTime, name), comments(),

@@ -11,14 +11,6 @@ namespace mps {
 
 namespace {
 
-double requireSpacing(const FunctionObjectContext& context, const std::string& name) {
-    if (!(context.particleSpacing > 0.0)) {
-        throw Error(fmt::format("function object '{}': particle spacing {} must be > 0", name,
-                                context.particleSpacing));
-    }
-    return context.particleSpacing;
-}
-
 const std::vector<std::string> edgeChoices{"face", "centre"};
 
 } // namespace
@@ -26,7 +18,7 @@ const std::vector<std::string> edgeChoices{"face", "centre"};
 template <int Dim>
 SurgeFront<Dim>::SurgeFront(const std::string& name, const Dictionary& dict,
                             const FunctionObjectContext& context)
-    : FunctionObject<Dim>(name), spacing_(requireSpacing(context, name)),
+    : FunctionObject<Dim>(name), spacing_(context.spacing("'" + name + "' (surgeFront)")),
       wallX_(dict.getOrDefault<double>("wallX", 0.0)),
       bottom_(dict.getOrDefault<double>("bottom", 0.0)),
       wallStrip_(dict.getOrDefault("wallStrip", 1.0, Range::positive()) * spacing_),

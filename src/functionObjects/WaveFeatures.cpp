@@ -16,14 +16,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-double spacingOf(const FunctionObjectContext& context, const std::string& name) {
-    if (!(context.particleSpacing > 0.0)) {
-        throw Error(fmt::format("function object '{}': particle spacing {} must be > 0", name,
-                                context.particleSpacing));
-    }
-    return context.particleSpacing;
-}
-
 // The fixed origin, or nothing when the origin is a body's face; exactly one of them is given.
 std::optional<double> readOrigin(const Dictionary& dict) {
     const bool hasOrigin = dict.found("origin");
@@ -54,7 +46,7 @@ double bodyIdOf(const Dictionary& dict, const std::string& body,
 template <int Dim>
 WaveFeatures<Dim>::WaveFeatures(const std::string& name, const Dictionary& dict,
                                 const FunctionObjectContext& context)
-    : FunctionObject<Dim>(name), spacing_(spacingOf(context, name)),
+    : FunctionObject<Dim>(name), spacing_(context.spacing("'" + name + "' (waveFeatures)")),
       level_(dict.get<double>("level")), fixedOrigin_(readOrigin(dict)),
       bodyName_(fixedOrigin_ ? std::string() : dict.get<std::string>("body")),
       bodyId_(fixedOrigin_ ? 0.0 : bodyIdOf<Dim>(dict, bodyName_, context)),
