@@ -158,7 +158,8 @@ TEST(PressureSource, MixedFormulaAgainstDirectSums) {
 
 TEST(PressureSource, DictionaryFormsAndDefaults) {
     EXPECT_EQ(sourceFrom("")->name(), "numberDensity");
-    const auto* plain = dynamic_cast<const NumberDensitySource<2>*>(sourceFrom("").get());
+    const auto source = sourceFrom(""); // kept alive: `plain` points into it
+    const auto* plain = dynamic_cast<const NumberDensitySource<2>*>(source.get());
     ASSERT_NE(plain, nullptr);
     EXPECT_DOUBLE_EQ(plain->relaxation(), 1.0);
     auto relaxed = sourceFrom("source: {type: numberDensity, relaxation: 0.2}\n");
