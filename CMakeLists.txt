@@ -15,6 +15,7 @@ option(MPS_WERROR "Treat warnings as errors" OFF)
 option(MPS_BUILD_TESTS "Build the tests" ON)
 option(MPS_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(MPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MPS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments everything)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O3 (GCC bug 105329).
@@ -26,6 +27,11 @@ if(MPS_WERROR)
 endif()
 if(MPS_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(MPS_FUZZ) # tests/fuzz/run configures this itself; docs/errors.md "Fuzzing"
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -52,4 +58,8 @@ endif()
 if(MPS_BUILD_BENCHMARKS)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)
+endif()
+
+if(MPS_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()

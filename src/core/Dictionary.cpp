@@ -100,24 +100,64 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     return row[b.size()];
 }
 
+// Checks of the whole tree, once, before anything reads it.
+//
 // Duplicate keys are almost always a mistake (yaml-cpp keeps one silently): reject them.
-void checkDuplicateKeys(const YAML::Node& node, const std::string& file) {
-    if (node.IsMap()) {
-        std::set<std::string> seen;
-        for (const auto& kv : node) {
-            const std::string key = kv.first.Scalar();
-            if (!seen.insert(key).second) {
-                throw Error(
-                    fmt::format("{}: duplicate key '{}'", markText(file, kv.first.Mark()), key));
+//
+// yaml-cpp resolves an alias (*name) to the anchored node itself, so the tree is a graph. An
+// alias inside its own anchor ("a: &x [*x]") makes it cyclic, and every recursive walk (this one,
+// checkUnknownKeys, yaml-cpp's emitter) then overflows the stack; aliases of aliases ("billion
+// laughs") make it exponentially large. Both were found by fuzzing (tests/fuzz/crashes/
+// DictionaryFuzz): reject cycles, and bound the depth and the number of values with aliases
+// expanded, far above what any case dictionary needs.
+class TreeCheck {
+public:
+    explicit TreeCheck(const std::string& file) : file_(file) {}
+
+    void walk(const YAML::Node& node) {
+        if (++visited_ > maxValues) {
+            throw Error(fmt::format("{}: more than {} values with aliases expanded (aliases of "
+                                    "aliases?)",
+                                    markText(file_, node.Mark()), maxValues));
+        }
+        for (const auto& ancestor : ancestors_) {
+            if (ancestor.is(node)) {
+                throw Error(fmt::format("{}: an alias refers to a value that contains it",
+                                        markText(file_, node.Mark())));
             }
-            checkDuplicateKeys(kv.second, file);
         }
-    } else if (node.IsSequence()) {
-        for (const auto& item : node) {
-            checkDuplicateKeys(item, file);
+        if (ancestors_.size() >= maxDepth) {
+            throw Error(fmt::format("{}: nested more than {} levels deep",
+                                    markText(file_, node.Mark()), maxDepth));
         }
+        ancestors_.push_back(node);
+        if (node.IsMap()) {
+            std::set<std::string> seen;
+            for (const auto& kv : node) {
+                const std::string key = kv.first.Scalar();
+                if (!seen.insert(key).second) {
+                    throw Error(fmt::format("{}: duplicate key '{}'",
+                                            markText(file_, kv.first.Mark()), key));
+                }
+                walk(kv.first); // a key may itself be a list or a map, or an alias
+                walk(kv.second);
+            }
+        } else if (node.IsSequence()) {
+            for (const auto& item : node) {
+                walk(item);
+            }
+        }
+        ancestors_.pop_back();
     }
-}
+
+private:
+    static constexpr std::size_t maxDepth = 64;
+    static constexpr std::size_t maxValues = 100000;
+
+    const std::string& file_;
+    std::vector<YAML::Node> ancestors_; // the path from the root to the node being walked
+    std::size_t visited_ = 0;
+};
 
 template <class T>
 std::string valueText(const T& v) {
@@ -182,7 +222,7 @@ std::unique_ptr<YAML::Node> parse(const std::string& text, const std::string& di
         throw Error(fmt::format("{}: expected a dictionary (key: value lines) at top level, got {}",
                                 markText(displayName, root.Mark()), describeNode(root)));
     }
-    checkDuplicateKeys(root, displayName);
+    TreeCheck(displayName).walk(root);
     return std::make_unique<YAML::Node>(root);
 }
 } // namespace

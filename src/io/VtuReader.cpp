@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <optional>
 #include <system_error>
 #include <vtkDataArray.h>
@@ -17,6 +18,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 namespace mps {
@@ -118,6 +121,34 @@ void readKinds(const std::filesystem::path& file, vtkDataArray* array,
     }
 }
 
+//- VTK 9.1's reader dereferences a null array when an entry of the FieldData element has no
+//  data type it knows (vtkXMLReader::ReadXMLInformation): a segmentation fault, found by fuzzing
+//  (tests/fuzz/crashes/VtuReaderFuzz/crash-0921ced6...). Parse the XML part once more beforehand
+//  (it stops at the appended data, so this costs little) and reject such entries.
+void checkFieldDataTypes(const std::filesystem::path& file) {
+    VtkErrorCollector errors;
+    vtkNew<vtkXMLDataParser> parser;
+    errors.watch(parser);
+    parser->SetFileName(file.c_str());
+    if (parser->Parse() == 0 || parser->GetRootElement() == nullptr) {
+        fail(file, errors.failed() ? errors.errorText() : "its XML part cannot be parsed");
+    }
+    // The reader takes the first UnstructuredGrid element and its first FieldData element.
+    vtkXMLDataElement* grid =
+        parser->GetRootElement()->FindNestedElementWithName("UnstructuredGrid");
+    vtkXMLDataElement* fieldData = grid ? grid->FindNestedElementWithName("FieldData") : nullptr;
+    for (int i = 0; fieldData != nullptr && i < fieldData->GetNumberOfNestedElements(); ++i) {
+        vtkXMLDataElement* entry = fieldData->GetNestedElement(i);
+        errors.watch(entry);
+        int type = 0;
+        if (entry->GetWordTypeAttribute("type", type) == 0) {
+            const char* name = entry->GetAttribute("Name");
+            fail(file, fmt::format("field data entry {} ('{}') has no valid data type", i + 1,
+                                   name != nullptr ? name : ""));
+        }
+    }
+}
+
 } // namespace
 
 template <int Dim>
@@ -140,8 +171,18 @@ ParticleSet<Dim> readVtu(const std::filesystem::path& file, double* time) {
     if (reader->CanReadFile(file.c_str()) == 0) {
         fail(file, "not a VTK XML unstructured grid (.vtu) file");
     }
+    checkFieldDataTypes(file);
     reader->SetFileName(file.c_str());
-    reader->Update();
+    try {
+        reader->Update();
+    } catch (const std::exception& e) {
+        // VTK 9.1 sizes some buffers from counts in the file (compression headers, found by
+        // fuzzing: tests/fuzz/crashes/VtuReaderFuzz): a corrupt count makes it throw
+        // std::bad_alloc or std::length_error, which must not escape as such.
+        fail(file, fmt::format("the VTK reader failed ({}); the file is corrupt or too large "
+                               "for the memory available",
+                               e.what()));
+    }
     if (errors.failed()) {
         fail(file, errors.errorText());
     }

@@ -77,7 +77,9 @@ TEST(KEpsilon, ShearProductionWithAndWithoutTheLimiter) {
         auto model = s.model(std::string("model: kEpsilon\ninitialK: 1.0e-3\ninitialEpsilon: "
                                          "1.0e-3\nstrainRate: ") +
                              invariant + "\n");
-        auto set = block(12, [g](const Vector<2>& x) { return Vector<2>(g * x.y(), 0.0); });
+        const double gradient = g; // clang 14 cannot capture a structured binding (P1091)
+        auto set =
+            block(12, [gradient](const Vector<2>& x) { return Vector<2>(gradient * x.y(), 0.0); });
         model->allocateFields(set);
         const auto list = listOf(set, s.schemes.reLargest());
         model->correct(set, list, 1e-6);

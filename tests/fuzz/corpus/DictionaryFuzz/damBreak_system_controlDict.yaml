@@ -1,0 +1,13 @@
+# system/controlDict.yaml -- time control of mpsFoam (SI units).
+startFrom: startTime     # startTime | latestTime (continue from the last written time)
+startTime: 0
+endTime: 1.0             # [s]; Koshizuka & Oka (1996) measured the front up to about 1 s
+deltaT: 1.0e-4           # first time step [s]
+adjustTimeStep: true     # Courant (eq 32) and viscous limits
+maxCo: 0.2               # eq (32): dt |u|max / l0 <= maxCo
+maxDeltaT: 1.0e-3        # [s]
+writeInterval: 0.05      # [s] of simulated time between written times
+logInterval: 200         # steps between log lines
+blowUp:                  # the run stops (exit code 3) when a limit is crossed
+  maxNumberDensityRatio: 3.0   # fluid n/n0 above this: particles collapsed onto each other
+  domainMargin: 0.5            # domain = initial particle bounds widened by 50% on every side

@@ -1,0 +1,4 @@
+# The best of the settings measured so far (docs/validation.md, hydrostatic tank).
+pressure:
+  source: {type: mixed, densityRelaxation: 0.05}
+  solver: {type: PCG, preconditioner: IC0, tolerance: 1.0e-8, maxIter: 2000}
