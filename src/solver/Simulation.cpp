@@ -10,6 +10,7 @@
 #include "io/VtuReader.hpp"
 #include "operators/NumberDensity.hpp"
 #include "operators/ReferenceDensity.hpp"
+#include "solver/SpacingCheck.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -106,6 +107,14 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
     }
     // The time is the file's TimeValue (exact), not its rounded directory name.
     particles_ = readVtu<Dim>(startFile, &startTime_);
+    // The generator's particles sit on the lattice of their spacing, so a particleSpacing changed
+    // since is certain to show; a solver-written time (it has the freeSurface field) is
+    // disordered after impacts, where nearest neighbours come as close as 0.8 l0, so it is not
+    // judged.
+    if (!particles_.hasScalarField("freeSurface")) {
+        checkParticleSpacing(particles_, schemes_.particleSpacing,
+                             std::filesystem::relative(startFile, caseDir_).string());
+    }
     time_ = startTime_;
     haveRestartRecord_ = false;
     deltaT_ = control_.deltaT;

@@ -1,0 +1,59 @@
+#include "solver/SpacingCheck.hpp"
+
+#include "core/Error.hpp"
+#include "neighbourSearch/NeighbourSearch.hpp"
+
+#include <algorithm>
+#include <fmt/core.h>
+#include <limits>
+
+namespace mps {
+
+template <int Dim>
+std::optional<double> medianNeighbourSpacing(const ParticleSet<Dim>& set, double l0) {
+    std::vector<Vector<Dim>> points;
+    std::vector<char> fluid;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        const auto kind = set.kinds()[i];
+        if ((kind == ParticleKind::fluid || isWallLike(kind)) && set.positions()[i].allFinite()) {
+            points.push_back(set.positions()[i]);
+            fluid.push_back(kind == ParticleKind::fluid);
+        }
+    }
+    NeighbourSearch<Dim> search(2.0 * l0);
+    NeighbourList list;
+    search.build(points, list);
+    std::vector<double> nearest;
+    for (std::size_t a = 0; a < points.size(); ++a) {
+        if (!fluid[a] || list.distancesOf(a).empty()) {
+            continue;
+        }
+        const auto d = list.distancesOf(a);
+        nearest.push_back(*std::min_element(d.begin(), d.end()));
+    }
+    if (nearest.empty()) {
+        return std::nullopt;
+    }
+    const auto middle = nearest.begin() + static_cast<std::ptrdiff_t>(nearest.size() / 2);
+    std::nth_element(nearest.begin(), middle, nearest.end());
+    return *middle;
+}
+
+template <int Dim>
+void checkParticleSpacing(const ParticleSet<Dim>& set, double l0, const std::string& where) {
+    const auto spacing = medianNeighbourSpacing(set, l0);
+    if (spacing && (*spacing < 0.8 * l0 || *spacing > 1.25 * l0)) {
+        throw Error(fmt::format("{}: the particles are {:.4g} m apart (median distance to the "
+                                "nearest neighbour) but system/mpsSchemes.yaml has "
+                                "particleSpacing {} m: regenerate the particles "
+                                "(mpsGenerateParticles) or set particleSpacing back",
+                                where, *spacing, l0));
+    }
+}
+
+template std::optional<double> medianNeighbourSpacing(const ParticleSet<2>&, double);
+template std::optional<double> medianNeighbourSpacing(const ParticleSet<3>&, double);
+template void checkParticleSpacing(const ParticleSet<2>&, double, const std::string&);
+template void checkParticleSpacing(const ParticleSet<3>&, double, const std::string&);
+
+} // namespace mps

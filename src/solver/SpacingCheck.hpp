@@ -1,0 +1,21 @@
+#pragma once
+
+#include "particles/ParticleSet.hpp"
+
+#include <optional>
+
+namespace mps {
+
+//- The median distance from each fluid particle to its nearest fluid or wall neighbour within
+//  2 l0, over the fluid particles that have one; nothing when none has. A lattice start gives
+//  l0 exactly, so a departure means the particles were made for another spacing than the
+//  case's. (A running flow does not: after an impact the median falls to 0.8 l0 at l0 = L/10.)
+template <int Dim>
+std::optional<double> medianNeighbourSpacing(const ParticleSet<Dim>& set, double l0);
+
+//- Throws mps::Error, naming `where` (the particle file) and system/mpsSchemes.yaml, when the
+//  median spacing is outside [0.8, 1.25] l0.
+template <int Dim>
+void checkParticleSpacing(const ParticleSet<Dim>& set, double l0, const std::string& where);
+
+} // namespace mps
