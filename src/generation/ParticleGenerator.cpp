@@ -364,10 +364,11 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
     }
 
     addWalls(set);
-    addBodies(set);
+    // Counted before the bodies and solids add theirs (they log their own).
     Log::info("tank: {} wall particles in {} layers, {} dummy particles in {} layers",
               set.count(ParticleKind::wall), tank_.wallLayers, set.count(ParticleKind::dummy),
               tank_.dummyLayers);
+    addBodies(set);
     return set;
 }
 

@@ -255,7 +255,7 @@ void Simulation<Dim>::writeStatus(Status status, const std::string& reason,
 }
 
 template <int Dim>
-double Simulation<Dim>::maxFluidSpeed() const {
+double Simulation<Dim>::largestSpeed() const {
     double m = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
         const auto kind = particles_.kinds()[i];
@@ -338,9 +338,9 @@ int Simulation<Dim>::run() {
     double nextWrite = static_cast<double>(writeIndex) * control_.writeInterval;
     int step = startStep_;
     // A restart continues with the recorded step; a fresh start limits deltaT at once.
-    double dt = haveRestartRecord_ ? deltaT_
-                                   : timeStep_->limit(deltaT_, maxFluidSpeed(),
-                                                      closure_->maxViscosity(particles_));
+    double dt = haveRestartRecord_
+                    ? deltaT_
+                    : timeStep_->limit(deltaT_, largestSpeed(), closure_->maxViscosity(particles_));
     const double endTolerance = 1e-9 * std::max(1.0, control_.endTime);
 
     while (time_ < control_.endTime - endTolerance) {
@@ -396,7 +396,7 @@ int Simulation<Dim>::run() {
         }
         // The next step grows from the unlanded dt, so landing on a write time does not slow
         // the run down.
-        const double maxSpeed = maxFluidSpeed();
+        const double maxSpeed = largestSpeed();
         dt = timeStep_->next(dt, maxSpeed, closure_->maxViscosity(particles_));
         const bool atWrite = std::abs(time_ - target) <= endTolerance;
         if ((step - startStep_) % control_.logInterval == 0 || atWrite) {

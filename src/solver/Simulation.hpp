@@ -47,7 +47,7 @@ private:
     //- Read constant/dynamicMotion.yaml when the case has one; refuse body particles without it.
     void readBodies();
     //- Largest fluid or moving-body speed, for the Courant limit and the log line.
-    double maxFluidSpeed() const;
+    double largestSpeed() const;
     void logStageTimes() const;
     void completeCollection() const;
     void logStep(int step, double dt, double maxSpeed,

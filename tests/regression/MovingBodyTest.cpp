@@ -18,14 +18,13 @@ void makeTinyScottRussell(ScratchCase& c) {
     c.edit("system/controlDict.yaml", "writeInterval: 0.005 ", "writeInterval: 0.05 ");
 }
 
-// Fluid particles whose centre is inside the box [lo, hi] shrunk by `margin`.
-std::size_t fluidInside(const ParticleSet<2>& set, const Vector<2>& lo, const Vector<2>& hi,
-                        double margin) {
+// Fluid particles whose centre is inside the box [lo, hi].
+std::size_t fluidInside(const ParticleSet<2>& set, const Vector<2>& lo, const Vector<2>& hi) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < set.size(); ++i) {
         const auto& x = set.positions()[i];
-        n += set.kinds()[i] == ParticleKind::fluid && (x.array() > lo.array() + margin).all() &&
-             (x.array() < hi.array() - margin).all();
+        n += set.kinds()[i] == ParticleKind::fluid && (x.array() > lo.array()).all() &&
+             (x.array() < hi.array()).all();
     }
     return n;
 }
@@ -56,7 +55,7 @@ TEST(ScottRussellRegression, BoxFollowsEq33AndLiftsTheWater) {
     }
     EXPECT_GT(bodyParticles, 0u);
     // The box (bottom at D + drop, 0.3 m wide) holds no fluid: it pushed the water aside.
-    EXPECT_EQ(fluidInside(end, {0.0, 0.21 + drop}, {0.3, 0.61 + drop}, 0.0), 0u);
+    EXPECT_EQ(fluidInside(end, {0.0, 0.21 + drop}, {0.3, 0.61 + drop}), 0u);
     // The displaced water rises beside the box: above the still-water lattice top (the last
     // row's centre at 0.195 m) by a good part of the 3.2 cm the box has sunk.
     EXPECT_GT(highest, 0.195 + 0.01) << "drop " << drop;
@@ -79,7 +78,7 @@ TEST(MovingBody, BoxAtConstantSpeedPushesWaterWithoutAnyParticleCrossing) {
         const auto set = c.at(t);
         const double dx = 0.3 * t;
         // No fluid centre inside the box's faces (the wall particles sit half a spacing inside).
-        EXPECT_EQ(fluidInside(set, {0.3 + dx, 0.045}, {0.42 + dx, 0.165}, 0.0), 0u) << t;
+        EXPECT_EQ(fluidInside(set, {0.3 + dx, 0.045}, {0.42 + dx, 0.165}), 0u) << t;
     }
     // The water ahead of the box moves with it.
     const auto set = c.at(0.3);
