@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fmt/core.h>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -300,6 +302,15 @@ void Dictionary::fail(const std::string& key, const std::string& message) const 
     throw Error(fmt::format("{}: key '{}': {}", location(key), childPath(key), message));
 }
 
+void Dictionary::failPair(const std::string& key, const std::string& otherKey,
+                          const std::string& message) const {
+    if (found(otherKey)) {
+        fail(key, fmt::format("{}\n  with '{}' at {}", message, childPath(otherKey),
+                              location(otherKey)));
+    }
+    fail(key, fmt::format("{}\n  with '{}' defaulted", message, childPath(otherKey)));
+}
+
 void Dictionary::markRead(const std::string& key, const std::string& value, bool defaulted) const {
     const std::string path = childPath(key);
     if (shared_->known.insert(path).second) {
@@ -399,6 +410,34 @@ std::optional<T> convertScalar(const YAML::Node& node) {
     }
 }
 
+// "expected a number, got 'abc'", saying so when the value is a number that is not finite: .nan
+// and .inf (YAML's spellings, which yaml-cpp decodes), nan and inf (which strtod reads) or a
+// number beyond the largest double (1e400), none of which any key takes.
+std::string expectedText(const char* expected, const YAML::Node& node, bool numeric = true) {
+    const std::string got = describeNode(node);
+    if (!numeric || !node.IsScalar()) {
+        return fmt::format("expected {}, got {}", expected, got);
+    }
+    const std::string& text = node.Scalar();
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(node, value)) {
+        char* end = nullptr;
+        value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size()) {
+            return fmt::format("expected {}, got {}", expected, got);
+        }
+    }
+    if (std::isnan(value)) {
+        return fmt::format("expected {}, got {}: not a number (no key takes .nan)", expected, got);
+    }
+    if (std::isinf(value)) {
+        return fmt::format("expected {}, got {}: infinite or beyond the largest number {:g} (no "
+                           "key takes .inf)",
+                           expected, got, std::numeric_limits<double>::max());
+    }
+    return fmt::format("expected {}, got {}", expected, got);
+}
+
 } // namespace
 
 template <class T>
@@ -414,8 +453,8 @@ T Dictionary::get(const std::string& key) const {
         for (int k = 0; k < n; ++k) {
             auto c = convertScalar<double>(node[k]);
             if (!c) {
-                fail(key, fmt::format("expected a number as component {}, got {}", k + 1,
-                                      describeNode(node[k])));
+                fail(key, fmt::format("component {}: {}", k + 1,
+                                      expectedText(TypeName<double>::text, node[k])));
             }
             value[k] = *c;
         }
@@ -428,15 +467,17 @@ T Dictionary::get(const std::string& key) const {
         for (std::size_t k = 0; k < node.size(); ++k) {
             auto c = convertScalar<Item>(node[k]);
             if (!c) {
-                fail(key, fmt::format("expected {} as item {}, got {}", TypeName<Item>::text, k + 1,
-                                      describeNode(node[k])));
+                fail(key, fmt::format("item {}: {}", k + 1,
+                                      expectedText(TypeName<Item>::text, node[k],
+                                                   std::is_same_v<Item, double>)));
             }
             value.push_back(*c);
         }
     } else {
         auto c = convertScalar<T>(node);
         if (!c) {
-            fail(key, fmt::format("expected {}, got {}", TypeName<T>::text, describeNode(node)));
+            fail(key, expectedText(TypeName<T>::text, node,
+                                   std::is_arithmetic_v<T> && !std::is_same_v<T, bool>));
         }
         value = *c;
     }
@@ -462,6 +503,25 @@ double Dictionary::get(const std::string& key, const Range& range) const {
 }
 
 int Dictionary::getInt(const std::string& key, const Range& range) const {
+    const YAML::Node node = required(key);
+    if (!convertScalar<int>(node)) {
+        if (const auto x = convertScalar<double>(node)) {
+            // A number, but a fraction or beyond an int (1e30): name the whole numbers accepted.
+            Range whole = range;
+            constexpr double lowest = std::numeric_limits<int>::min();
+            constexpr double highest = std::numeric_limits<int>::max();
+            if (!range.lower || *range.lower < lowest) {
+                whole.lower = lowest;
+                whole.lowerOpen = false;
+            }
+            if (!range.upper || *range.upper > highest) {
+                whole.upper = highest;
+                whole.upperOpen = false;
+            }
+            fail(key, fmt::format("value {} out of range: must be a whole number {}", node.Scalar(),
+                                  whole.describe()));
+        }
+    }
     const int v = get<int>(key);
     if (!range.contains(v)) {
         fail(key, fmt::format("value {} out of range: must be {}", v, range.describe()));

@@ -118,6 +118,11 @@ public:
     //- Throw an Error located at a key (or at this dictionary when key is empty), with the key
     // path.
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+    //- The same for a value that contradicts another key's (endTime not after startTime, a tank's
+    //  max not above its min): either may be the wrong one, so the message also names the other
+    //  key and where it is.
+    [[noreturn]] void failPair(const std::string& key, const std::string& otherKey,
+                               const std::string& message) const;
 
     //- Throw on the first key, anywhere in this dictionary's subtree, that was never read, listing
     //  the keys that are accepted at that level. Call after all reads.

@@ -79,6 +79,51 @@ TEST(Dictionary, NonFiniteNumbersAreRejected) {
     EXPECT_NE(errorOf([&] { d.get<double>("b"); }).find("expected a number"), std::string::npos);
 }
 
+TEST(Dictionary, NonFiniteNumbersAreNamedAsSuchInEveryReader) {
+    auto d = Dictionary::fromString("a: nan\nb: -.inf\nc: 1e400\nv: [0, .nan]\nl: [1, inf]\n"
+                                    "i: .inf\n",
+                                    "f.yaml");
+    const auto a = errorOf([&] { d.get("a", Range::positive()); });
+    EXPECT_NE(a.find("f.yaml:1:4: key 'a': expected a number, got 'nan': not a number"),
+              std::string::npos)
+        << a;
+    EXPECT_NE(errorOf([&] { d.get<double>("b"); }).find("infinite"), std::string::npos);
+    EXPECT_NE(errorOf([&] { d.get<double>("c"); }).find("beyond the largest number"),
+              std::string::npos);
+    const auto v = errorOf([&] { d.get<mps::Vector<2>>("v"); });
+    EXPECT_NE(v.find("f.yaml:4:4: key 'v': component 2: expected a number, got '.nan'"),
+              std::string::npos)
+        << v;
+    EXPECT_NE(errorOf([&] { d.get<std::vector<double>>("l"); }).find("item 2"), std::string::npos);
+    EXPECT_NE(errorOf([&] { d.getInt("i", Range::atLeast(1)); }).find("'i'"), std::string::npos);
+}
+
+TEST(Dictionary, IntegersBeyondAnIntOrFractionsNameTheWholeNumbersAccepted) {
+    auto d = Dictionary::fromString("n: 1e30\nm: 2.5\nk: -1\n", "f.yaml");
+    const auto n = errorOf([&] { d.getInt("n", Range::atLeast(1)); });
+    EXPECT_NE(n.find("f.yaml:1:4: key 'n': value 1e30 out of range: must be a whole number in [1, "
+                     "2147483647]"),
+              std::string::npos)
+        << n;
+    EXPECT_NE(errorOf([&] {
+                  d.getInt("m", Range{0.0, 10.0, true, false});
+              }).find("must be a whole number in (0, 10]"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] { d.getInt("k", Range::atLeast(1)); }).find("must be >= 1"),
+              std::string::npos);
+}
+
+TEST(Dictionary, AContradictionNamesBothKeys) {
+    auto d = Dictionary::fromString("startTime: 2\nendTime: 1\n", "f.yaml");
+    const auto msg =
+        errorOf([&] { d.failPair("endTime", "startTime", "must be after startTime"); });
+    EXPECT_NE(msg.find("f.yaml:2:10: key 'endTime': must be after startTime"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("with 'startTime' at f.yaml:1:12"), std::string::npos) << msg;
+    EXPECT_NE(errorOf([&] { d.failPair("endTime", "deltaT", "x"); }).find("'deltaT' defaulted"),
+              std::string::npos);
+}
+
 TEST(Dictionary, DefaultsAreUsedOnlyWhenAbsentAndAreEchoed) {
     auto d = Dictionary::fromString("present: 2\nbad: x\n", "f.yaml");
     EXPECT_DOUBLE_EQ(d.getOrDefault("present", 1.0, Range::positive()), 2.0);
