@@ -14,8 +14,8 @@ ControlDict ControlDict::read(const Dictionary& dict) {
     c.startTime = dict.getOrDefault("startTime", 0.0, Range::nonNegative());
     c.endTime = dict.get("endTime", Range::nonNegative());
     if (!(c.endTime > c.startTime)) {
-        dict.fail("endTime",
-                  fmt::format("endTime {} must be after startTime {}", c.endTime, c.startTime));
+        dict.failPair("endTime", "startTime",
+                      fmt::format("endTime {} must be after startTime {}", c.endTime, c.startTime));
     }
     c.deltaT = dict.get("deltaT", Range::positive());
     c.adjustTimeStep = dict.getOrDefault("adjustTimeStep", true);

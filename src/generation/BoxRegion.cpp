@@ -14,8 +14,9 @@ public:
         : min_(dict.get<Vector<Dim>>("min")), max_(dict.get<Vector<Dim>>("max")) {
         for (int d = 0; d < Dim; ++d) {
             if (!(max_[d] > min_[d])) {
-                dict.fail("max", fmt::format("box is empty: max[{}] = {} is not above min[{}] = {}",
-                                             d, max_[d], d, min_[d]));
+                dict.failPair("max", "min",
+                              fmt::format("box is empty: max[{}] = {} is not above min[{}] = {}", d,
+                                          max_[d], d, min_[d]));
             }
         }
     }

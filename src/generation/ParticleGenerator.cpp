@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <fmt/core.h>
+#include <limits>
 #include <map>
 
 namespace mps {
@@ -17,6 +18,11 @@ namespace {
 
 // Geometry must match the lattice to this fraction of a spacing.
 constexpr double latticeTolerance = 1e-6;
+
+// The most dummy layers a wall may have (dummyLayers), and the most particles one case may hold:
+// particles are numbered by Index (32 bits).
+constexpr int maxDummyLayers = 10;
+constexpr long maxParticles = std::numeric_limits<Index>::max();
 
 std::string vectorText(const auto& v) {
     std::string s = "[";
@@ -43,20 +49,36 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
     tank_.max = tank.get<Vector<Dim>>("max");
     tank_.openTop = tank.getOrDefault("openTop", true);
     tank_.wallLayers = tank.getIntOrDefault("wallLayers", 2, Range::closed(1, 10));
+    // The tank's size is max - min: either corner may be the wrong one.
+    const auto failExtent = [&](const std::string& message) {
+        tank.failPair("max", "min",
+                      fmt::format("{} (min {}, max {})", message, vectorText(tank_.min),
+                                  vectorText(tank_.max)));
+    };
+    double sites = 1.0; // lattice sites of the tank with its walls and deepest dummy layers
     for (int d = 0; d < Dim; ++d) {
         const double cells = (tank_.max[d] - tank_.min[d]) / spacing_;
         const double rounded = std::round(cells);
         if (rounded < 1) {
-            tank.fail("max", fmt::format("tank is less than one particle spacing ({}) along axis "
-                                         "{}",
-                                         spacing_, d));
+            failExtent(fmt::format("tank is less than one particle spacing ({}) along axis {}: "
+                                   "max must be above min",
+                                   spacing_, d));
+        }
+        sites *= rounded + 2.0 * (tank_.wallLayers + maxDummyLayers);
+        if (sites > static_cast<double>(maxParticles)) {
+            // Particles are numbered by 32-bit indices (Index), and the lattice is counted in
+            // longs: a larger tank cannot be generated (nor held in memory: 2^31 particles).
+            failExtent(fmt::format("tank size {} along axis {} is {:.3g} particle spacings ({}): "
+                                   "its lattice would hold more than {} particles, the most one "
+                                   "run can number; must be at most {} particles",
+                                   tank_.max[d] - tank_.min[d], d, cells, spacing_, maxParticles,
+                                   maxParticles));
         }
         if (std::abs(cells - rounded) > latticeTolerance * std::max(1.0, rounded)) {
-            tank.fail("max", fmt::format("tank size {} along axis {} is {} particle spacings; it "
-                                         "must be a whole number so the walls sit on the lattice "
-                                         "(change the tank or particleSpacing in "
-                                         "system/mpsSchemes.yaml)",
-                                         tank_.max[d] - tank_.min[d], d, cells));
+            failExtent(fmt::format("tank size {} along axis {} is {} particle spacings; it must be "
+                                   "a whole number so the walls sit on the lattice (change the "
+                                   "tank or particleSpacing in system/mpsSchemes.yaml)",
+                                   tank_.max[d] - tank_.min[d], d, cells));
         }
         tank_.interior.lower[d] = 0;
         tank_.interior.upper[d] = static_cast<long>(rounded);
@@ -69,9 +91,12 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
     } else {
         int n = -1;
         const auto [end, ec] = std::from_chars(dummy.data(), dummy.data() + dummy.size(), n);
-        if (ec != std::errc() || end != dummy.data() + dummy.size() || n < 0 || n > 10) {
+        if (ec != std::errc() || end != dummy.data() + dummy.size() || n < 0 ||
+            n > maxDummyLayers) {
             tank.fail("dummyLayers",
-                      fmt::format("expected 'auto' or a whole number in [0, 10], got '{}'", dummy));
+                      fmt::format("expected 'auto' or a whole number in [0, {}], got "
+                                  "'{}'",
+                                  maxDummyLayers, dummy));
         }
         tank_.dummyLayers = n;
         if (n < required) {
@@ -176,10 +201,9 @@ void ParticleGenerator<Dim>::checkInsideTank(const Dictionary& dict, const Fluid
     if (below || (hi.array() > tank_.max.array() + tol).any()) {
         // A box is reported at its corner; a polygon or ramp (no corners given) at its entry.
         const std::string key = below ? "min" : "max";
-        dict.fail(dict.found(key) ? key : "",
-                  fmt::format("{} '{}' spans {} to {}, outside the tank {} to {}", what, name,
-                              vectorText(lo), vectorText(hi), vectorText(tank_.min),
-                              vectorText(tank_.max)));
+        dict.fail(dict.found(key) ? key : "", fmt::format("{} '{}' spans {} to {}, outside the tank {} to {}", what, name,
+                                   vectorText(lo), vectorText(hi), vectorText(tank_.min),
+                                   vectorText(tank_.max)));
     }
 }
 
@@ -207,8 +231,8 @@ void ParticleGenerator<Dim>::readBodies(const Dictionary& dict) {
                 b.selectOrDefault<typename FluidRegion<Dim>::Registry>("type", "box").factory(b);
             body.wallLayers =
                 b.getIntOrDefault("wallLayers", tank_.wallLayers, Range::closed(1, 10));
-            body.dummyLayers =
-                b.getIntOrDefault("dummyLayers", tank_.dummyLayers, Range::closed(0, 10));
+            body.dummyLayers = b.getIntOrDefault("dummyLayers", tank_.dummyLayers,
+                                                 Range::closed(0, maxDummyLayers));
             checkInsideTank(b, *body.region, moving ? "body" : "solid", name);
             bodies_.push_back(std::move(body));
         }
