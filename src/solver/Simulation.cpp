@@ -114,7 +114,7 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
     const std::string startName = std::filesystem::relative(startFile, caseDir_).string();
     checkFinite(particles_, startName);
     if (!particles_.hasScalarField("freeSurface")) {
-        checkParticleSpacing(particles_, schemes_.particleSpacing, startName);
+        checkParticleSpacing(particles_, schemes_.particleSpacing, startName, dictionaries_[1]);
     }
     // Dummies never move with the fluid, so their depth is judged at any start.
     checkDummyDepth(particles_, schemes_.particleSpacing, schemes_.radiiInSpacings.largest(),

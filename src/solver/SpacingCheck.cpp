@@ -57,14 +57,18 @@ std::optional<double> medianNeighbourSpacing(const ParticleSet<Dim>& set, double
 }
 
 template <int Dim>
-void checkParticleSpacing(const ParticleSet<Dim>& set, double l0, const std::string& where) {
+void checkParticleSpacing(const ParticleSet<Dim>& set, double l0, const std::string& where,
+                          const Dictionary& schemes) {
     const auto spacing = medianNeighbourSpacing(set, l0);
     if (spacing && (*spacing < 0.8 * l0 || *spacing > 1.25 * l0)) {
-        throw Error(fmt::format("{}: the particles are {:.4g} m apart (median distance to the "
-                                "nearest neighbour) but system/mpsSchemes.yaml has "
-                                "particleSpacing {} m: regenerate the particles "
-                                "(mpsGenerateParticles) or set particleSpacing back",
-                                where, *spacing, l0));
+        schemes.fail("particleSpacing",
+                     fmt::format("{}: the particles are {:.4g} m apart (median distance to the "
+                                 "nearest neighbour) but {} has particleSpacing {} m: it must be "
+                                 "in [{:.4g}, {:.4g}] m (0.8 to 1.25 times their spacing); "
+                                 "regenerate the particles (mpsGenerateParticles) or set "
+                                 "particleSpacing back",
+                                 where, *spacing, schemes.fileName(), l0, *spacing / 1.25,
+                                 *spacing / 0.8));
     }
 }
 
@@ -131,8 +135,10 @@ void checkDummyDepth(const ParticleSet<Dim>& set, double l0, double largestRadiu
 
 template std::optional<double> medianNeighbourSpacing(const ParticleSet<2>&, double);
 template std::optional<double> medianNeighbourSpacing(const ParticleSet<3>&, double);
-template void checkParticleSpacing(const ParticleSet<2>&, double, const std::string&);
-template void checkParticleSpacing(const ParticleSet<3>&, double, const std::string&);
+template void checkParticleSpacing(const ParticleSet<2>&, double, const std::string&,
+                                   const Dictionary&);
+template void checkParticleSpacing(const ParticleSet<3>&, double, const std::string&,
+                                   const Dictionary&);
 template void checkFinite(const ParticleSet<2>&, const std::string&);
 template void checkFinite(const ParticleSet<3>&, const std::string&);
 template int dummyDepth(const ParticleSet<2>&, double, int);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <optional>
@@ -16,10 +17,11 @@ namespace mps {
 template <int Dim>
 std::optional<double> medianNeighbourSpacing(const ParticleSet<Dim>& set, double l0);
 
-//- Throws mps::Error, naming `where` (the particle file) and system/mpsSchemes.yaml, when the
-//  median spacing is outside [0.8, 1.25] l0.
+//- Throws mps::Error, located at the particleSpacing key of `schemes` (system/mpsSchemes.yaml) and
+//  naming `where` (the particle file), when the median spacing is outside [0.8, 1.25] l0.
 template <int Dim>
-void checkParticleSpacing(const ParticleSet<Dim>& set, double l0, const std::string& where);
+void checkParticleSpacing(const ParticleSet<Dim>& set, double l0, const std::string& where,
+                          const Dictionary& schemes);
 
 //- Throws mps::Error, naming `where` and the first particle, when a position, velocity or
 //  pressure is NaN or infinite (a damaged file: the solver never writes one).
