@@ -19,12 +19,14 @@ std::string number(double v) {
 }
 
 //- rho |g|, checked: the relative noise and the hydrostatic reference are measured in it.
-double rhoGOf(const FunctionObjectContext& context, const std::string& name) {
+double rhoGOf(const FunctionObjectContext& context, const std::string& name,
+              const Dictionary& dict) {
     const double rhoG = context.rho * context.gravity;
     if (!(context.rho > 0.0) || !(context.gravity > 0.0) || !std::isfinite(rhoG)) {
-        throw Error(fmt::format("function object '{}' (pressureNoise): needs density > 0 and "
-                                "finite |g| > 0 (got rho = {}, |g| = {})",
-                                name, context.rho, context.gravity));
+        dict.fail("", fmt::format("function object '{}' (pressureNoise): needs density > 0 and "
+                                  "finite |g| > 0 (got rho = {}, |g| = {} from "
+                                  "constant/transportProperties.yaml)",
+                                  name, context.rho, context.gravity));
     }
     return rhoG;
 }
@@ -35,7 +37,7 @@ template <int Dim>
 PressureNoise<Dim>::PressureNoise(const std::string& name, const Dictionary& dict,
                                   const FunctionObjectContext& context)
     : FunctionObject<Dim>(name), spacing_(context.spacing("'" + name + "' (pressureNoise)")),
-      rhoG_(rhoGOf(context, name)), depth_(dict.get("depth", Range::positive())),
+      rhoG_(rhoGOf(context, name, dict)), depth_(dict.get("depth", Range::positive())),
       radius_(dict.getOrDefault("radius", 2.1, Range::positive()) * spacing_),
       bottom_(dict.getOrDefault<double>("bottom", 0.0)),
       band_(dict.getOrDefault("band", 1.5, Range::positive()) * spacing_),

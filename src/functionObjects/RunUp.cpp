@@ -1,5 +1,7 @@
 #include "functionObjects/RunUp.hpp"
 
+#include "functionObjects/Stations.hpp"
+
 #include <cmath>
 #include <fmt/core.h>
 #include <limits>
@@ -46,16 +48,17 @@ RunUp::RunUp(const std::string& name, const Dictionary& dict, const FunctionObje
            columns()) {
     const double l0 = surface_.spacing();
     if (!(side_ * (wall_ - beachStart_) > l0)) {
-        dict.fail("beachStart",
-                  fmt::format("the beach from {} m to the wall at {} m must lie on the water "
-                              "side of the wall and be longer than a spacing",
-                              beachStart_, wall_));
+        dict.failPair("beachStart", "wall",
+                      fmt::format("the beach from {} m to the wall at {} m must lie on the water "
+                                  "side of the wall and be longer than a spacing",
+                                  beachStart_, wall_));
     }
     at_.push_back(Vector<1>::Constant(wall_ - side_ * 0.5 * l0));
     for (const auto& s : stations_) {
         at_.push_back(Vector<1>::Constant(s.x));
     }
-    for (double d = 1.5 * l0; d <= side_ * (wall_ - beachStart_) + 1e-9 * l0; d += l0) {
+    for (const double d :
+         evenStations(1.5 * l0, side_ * (wall_ - beachStart_), l0, dict, "wall", "beachStart")) {
         at_.push_back(Vector<1>::Constant(wall_ - side_ * d));
     }
 }

@@ -1,5 +1,7 @@
 #include "functionObjects/SolitaryWaveFit.hpp"
 
+#include "functionObjects/Stations.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -45,10 +47,10 @@ SolitaryWaveFit::SolitaryWaveFit(const std::string& name, const Dictionary& dict
             {"speedEq36", "m/s"},
             {"misfit", "-"}}) {
     if (!(to_ > from_)) {
-        dict.fail("to", fmt::format("the window [from, to] = [{}, {}] m is empty", from_, to_));
+        dict.failPair("to", "from",
+                      fmt::format("the window [from, to] = [{}, {}] m is empty", from_, to_));
     }
-    const double l0 = surface_.spacing();
-    for (double x = from_; x <= to_ + 1e-9 * l0; x += l0) {
+    for (const double x : evenStations(from_, to_, surface_.spacing(), dict, "to", "from")) {
         at_.push_back(Vector<1>::Constant(x));
     }
 }

@@ -13,7 +13,7 @@ template <int Dim>
 class ScottRussellMotion final : public MotionLaw<Dim> {
 public:
     ScottRussellMotion(const Dictionary& dict, const MotionContext& context)
-        : fall_(dict.get("depth", Range::above(0.0)), context.gravity,
+        : fall_(dict.get("depth", Range::above(0.0)), gravityOf(dict, context),
                 dict.getOrDefault("coefficient", 1.03, Range::above(0.0)),
                 stopHeightOf(dict, context)) {}
 
@@ -34,6 +34,15 @@ public:
     }
 
 private:
+    static double gravityOf(const Dictionary& dict, const MotionContext& context) {
+        if (!(context.gravity > 0)) {
+            dict.fail("", fmt::format("the fall of eq (33) needs gravity: |g| = {} m/s^2 in "
+                                      "constant/transportProperties.yaml must be > 0",
+                                      context.gravity));
+        }
+        return context.gravity;
+    }
+
     static double stopHeightOf(const Dictionary& dict, const MotionContext& context) {
         // Default one spacing: the box's bottom wall row then stays two spacings above the
         // floor's top wall row, room for one row of fluid between them.
