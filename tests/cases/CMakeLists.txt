@@ -50,6 +50,28 @@ foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup)
     endforeach()
 endforeach()
 
+# Every number of every tutorial dictionary, given a non-finite value (refused), or -1, 0 or 1e30
+# (accepted or refused with the accepted range, as the reviewed everyKeyRange/<tutorial>/
+# <dictionary>.expected says), in -dry-run: tests/cases/checkEveryKeyRange.
+foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup)
+    set(expected ${CMAKE_CURRENT_SOURCE_DIR}/everyKeyRange/${tutorial})
+    add_test(NAME everyKeyRange.${tutorial}.generateParticlesDict
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKeyRange $<TARGET_FILE:mpsGenerateParticles>
+                ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} system/generateParticlesDict.yaml
+                ${expected}/generateParticlesDict.expected)
+    foreach(dict system/controlDict system/mpsSchemes system/mpsSolution system/functions
+                 constant/transportProperties constant/momentumTransport constant/dynamicMotion)
+        get_filename_component(name ${dict} NAME)
+        # a dictionary without numbers (damBreak's momentumTransport: model: constant) has none
+        if(EXISTS ${expected}/${name}.expected)
+            add_test(NAME everyKeyRange.${tutorial}.${name}
+                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKeyRange $<TARGET_FILE:mpsFoam>
+                        ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${dict}.yaml
+                        ${expected}/${name}.expected $<TARGET_FILE:mpsGenerateParticles>)
+        endif()
+    endforeach()
+endforeach()
+
 # The default tutorial generates, and ParaView's collection lists time 0.
 add_test(NAME tutorial.damBreak.generate
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTutorialGenerate
