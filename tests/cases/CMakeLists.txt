@@ -72,6 +72,11 @@ foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup)
     endforeach()
 endforeach()
 
+# mpsStepSpectrum on an exact answer: the explicit viscous step's relative mode of two particles.
+add_test(NAME tool.stepSpectrum.viscousLimit
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkStepSpectrum $<TARGET_FILE:mpsGenerateParticles>
+            $<TARGET_FILE:mpsStepSpectrum>)
+
 # The default tutorial generates, and ParaView's collection lists time 0.
 add_test(NAME tutorial.damBreak.generate
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTutorialGenerate
