@@ -17,3 +17,24 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 target_include_directories(mps PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(mps PRIVATE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+
+# hypre (BoomerAMG, linearSolvers/AMGPreconditioner.cpp) and the MPI it is built against (Debian's
+# libhypre-dev: Open MPI, 32-bit HYPRE_Int). A required dependency, like CHOLMOD: Debian ships no
+# CMake package or pkg-config file for hypre, so find it by hand and say what to install.
+find_path(HYPRE_INCLUDE_DIR HYPRE_parcsr_ls.h PATH_SUFFIXES hypre)
+find_library(HYPRE_LIBRARY HYPRE)
+if(NOT HYPRE_INCLUDE_DIR OR NOT HYPRE_LIBRARY)
+    message(FATAL_ERROR "hypre not found (HYPRE_parcsr_ls.h: ${HYPRE_INCLUDE_DIR}, libHYPRE: "
+                        "${HYPRE_LIBRARY}): the AMG preconditioner needs it; install Debian's "
+                        "libhypre-dev (etc/install-dependencies does) or set HYPRE_INCLUDE_DIR "
+                        "and HYPRE_LIBRARY")
+endif()
+# MPI's C interface, called from C++ (no MPI C++ bindings: they are deprecated and unused).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX)
+if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "MPI not found: hypre is built against it; install Debian's "
+                        "libhypre-dev, which pulls in libopenmpi-dev (etc/install-dependencies)")
+endif()
+target_include_directories(mps PRIVATE ${HYPRE_INCLUDE_DIR})
+target_link_libraries(mps PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)
