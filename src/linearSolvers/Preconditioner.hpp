@@ -26,10 +26,12 @@ public:
     //- z = M^-1 r for the matrix of the last update(); r and z must not alias.
     virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
 
-    //- Registered name ("IC0", "DIC", "diagonal", "none").
+    //- Registered name ("IC0", "DIC", "AMG", "diagonal", "none").
     virtual std::string name() const = 0;
 
-    //- From a PCG solver dictionary: key `preconditioner` (a name), defaultName when absent.
+    //- From a PCG solver dictionary: key `preconditioner`, a name or a map `{type: NAME, ...}`
+    //  with the model's coefficients (the factory receives those, an empty dictionary for the
+    //  name form); defaultName when absent.
     static std::unique_ptr<Preconditioner> New(const Dictionary& solverDict,
                                                const std::string& defaultName);
 };
