@@ -100,8 +100,8 @@ namespace {
 RegisterModel<LinearSolver::Registry> registerPCG{
     {"PCG",
      {},
-     "preconditioned conjugate gradients; preconditioner IC0 (default: ICCG) | DIC | diagonal | "
-     "none",
+     "preconditioned conjugate gradients; preconditioner IC0 (default: ICCG) | DIC | AMG | "
+     "diagonal | none",
      [](const Dictionary& dict) -> std::unique_ptr<LinearSolver> {
          const SolverControls controls = SolverControls::read(dict);
          auto M = Preconditioner::New(dict, PCGSolver::defaultPreconditioner);
