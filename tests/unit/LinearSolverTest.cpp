@@ -115,6 +115,7 @@ std::map<std::string, std::unique_ptr<LinearSolver>> allSolvers(const std::strin
     s["CG"] = solverFrom("{type: CG, " + controls + "}");
     s["PCG(IC0)"] = solverFrom("{type: PCG, preconditioner: IC0, " + controls + "}");
     s["PCG(DIC)"] = solverFrom("{type: PCG, preconditioner: DIC, " + controls + "}");
+    s["PCG(AMG)"] = solverFrom("{type: PCG, preconditioner: AMG, " + controls + "}");
     s["PCG(diagonal)"] = solverFrom("{type: PCG, preconditioner: diagonal, " + controls + "}");
     s["PCG(none)"] = solverFrom("{type: PCG, preconditioner: none, " + controls + "}");
     s["cholmod"] = solverFrom("{type: cholmod, " + controls + "}");
@@ -437,7 +438,8 @@ TEST_F(LinearSolverTest, ControlsErrors) {
     expectError("{type: PCG, relTol: 1}", {"relTol", "[0, 1)"});
     expectError("{type: PCG, onFailure: maybe}", {"onFailure", "maybe", "stop", "warn"});
     expectError("{type: GMRES}", {"type", "GMRES", "CG", "PCG", "cholmod", "jacobi"});
-    expectError("{type: PCG, preconditioner: ILU}", {"ILU", "IC0", "DIC", "diagonal", "none"});
+    expectError("{type: PCG, preconditioner: ILU}",
+                {"ILU", "IC0", "DIC", "AMG", "diagonal", "none"});
     expectError("{type: jacobi, relaxation: 1.5}", {"relaxation", "(0, 1]"});
     expectError("{type: PCG, tolerence: 1e-6}", {"tolerence", "tolerance"});
     expectError("{type: CG, preconditioner: IC0}", {"preconditioner"}); // CG has none
