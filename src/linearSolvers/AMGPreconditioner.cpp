@@ -85,6 +85,17 @@ struct AMGPreconditioner::Hypre {
     std::vector<HYPRE_BigInt> cols;
 
     void release() {
+        // An object that outlives main (a static) is destroyed after HypreSession has finalised
+        // MPI and hypre: then hypre can no longer free it (its destroy calls MPI_Comm_free), and
+        // the process is ending anyway.
+        int finalized = 0;
+        MPI_Finalized(&finalized);
+        if (finalized != 0) {
+            amg = nullptr;
+            matrix = nullptr;
+            rhs = solution = nullptr;
+            return;
+        }
         // Destroy calls only free memory; their codes carry nothing to act on in a destructor.
         if (amg != nullptr) {
             HYPRE_BoomerAMGDestroy(amg);
@@ -206,8 +217,8 @@ namespace {
 RegisterModel<Preconditioner::Registry> registerAMG{
     {"AMG",
      {},
-     "algebraic multigrid, one hypre BoomerAMG V-cycle per apply (HMIS, ext+i, symmetric "
-     "Gauss-Seidel)",
+     "algebraic multigrid, one hypre BoomerAMG V-cycle per apply (HMIS, direct interpolation, "
+     "symmetric Gauss-Seidel)",
      [](const Dictionary& coeffs) -> std::unique_ptr<Preconditioner> {
          return std::make_unique<AMGPreconditioner>(AMGPreconditioner::Settings::read(coeffs));
      }}};

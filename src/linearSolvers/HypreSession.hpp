@@ -11,7 +11,8 @@ namespace mps {
 //
 //  Every hypre object lives on MPI_COMM_SELF: each process solves its own whole system (there is
 //  no domain decomposition yet), so `mpirun -np 2 mpsFoam` would run two independent copies.
-//  hypre objects must be destroyed before exit() runs the static destructors (none is static).
+//  An AMG object that outlives main (a static, as in the benchmarks) is not freed through hypre
+//  once the session has ended: its memory goes with the process.
 class HypreSession {
 public:
     //- Start MPI (if needed) and hypre once per process; cheap afterwards. Main thread only.

@@ -85,7 +85,7 @@ const std::vector<std::string> variants{
     "{type: AMG, coarsening: PMIS}",
     "{type: AMG, coarsening: Falgout, interpolation: classical}",
     "{type: AMG, interpolation: standard, sweeps: 2, cycles: 2}",
-    "{type: AMG, interpolation: direct, strongThreshold: 0.5}",
+    "{type: AMG, interpolation: extendedI, strongThreshold: 0.25}", // hypre's own defaults
 };
 
 class AMGPreconditionerTest : public ::testing::Test {
@@ -121,7 +121,10 @@ TEST_F(AMGPreconditionerTest, SolvesTheAssembledPressureSystemLikeIC0AndCholmod)
         EXPECT_EQ(perf.solver, "PCG(AMG)");
         EXPECT_TRUE(perf.converged);
         EXPECT_LE(perf.finalResidual, 1e-10);
-        EXPECT_NEAR(perf.finalResidual, (b - A * x).norm() / b.norm(), 1e-3 * perf.finalResidual);
+        // the reported residual is the true one (two evaluations differ by ~eps ||A|| ||x|| /
+        // ||b||)
+        EXPECT_NEAR(perf.finalResidual, (b - A * x).norm() / b.norm(),
+                    1e-3 * perf.finalResidual + 1e-14);
         EXPECT_LT((x - reference).norm(), 1e-6 * reference.norm());
         EXPECT_LT(perf.iterations, ic0.iterations); // multigrid beats ICCG already here
         std::printf("    %-60s %3d iterations (IC0 %d)\n", amg.c_str(), perf.iterations,
@@ -227,9 +230,9 @@ TEST_F(AMGPreconditionerTest, DictionaryDefaultsAndMapForm) {
     const auto byName = solverFrom("{type: PCG, preconditioner: AMG}");
     const AMGPreconditioner::Settings& d = amgOf(*byName).settings();
     EXPECT_EQ(d.coarsening, AMGPreconditioner::Coarsening::HMIS);
-    EXPECT_EQ(d.interpolation, AMGPreconditioner::Interpolation::extendedI);
+    EXPECT_EQ(d.interpolation, AMGPreconditioner::Interpolation::direct);
     EXPECT_EQ(d.smoother, AMGPreconditioner::Smoother::symmetricGaussSeidel);
-    EXPECT_EQ(d.strongThreshold, 0.25);
+    EXPECT_EQ(d.strongThreshold, 0.5);
     EXPECT_EQ(d.sweeps, 1);
     EXPECT_EQ(d.cycles, 1);
 
@@ -253,7 +256,7 @@ TEST_F(AMGPreconditionerTest, DictionaryDefaultsAndMapForm) {
         echo += line + "\n";
     }
     EXPECT_NE(echo.find("preconditioner.coarsening: HMIS (default)"), std::string::npos) << echo;
-    EXPECT_NE(echo.find("preconditioner.strongThreshold: 0.25 (default)"), std::string::npos)
+    EXPECT_NE(echo.find("preconditioner.strongThreshold: 0.5 (default)"), std::string::npos)
         << echo;
 
     // The map form works for the other preconditioners too (they have no coefficients).
