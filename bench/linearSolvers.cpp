@@ -9,8 +9,9 @@
 //
 // Each solve starts from x = 0 with b_i uniform in [0, 1) (a mean plus noise: both smooth
 // modes, slow for every iterative method, and rough ones), tolerance 1e-8 on
-// ||b - A x|| / ||b||. The time includes the per-solve setup (IC0/DIC factorisation, CHOLMOD's
-// analysis and factorisation), which a run pays every step because the matrix changes.
+// ||b - A x|| / ||b||. The time includes the per-solve setup (IC0/DIC factorisation, the AMG
+// hierarchy, CHOLMOD's analysis and factorisation), which a run pays every step because the
+// matrix changes.
 //
 // Counters: solverIterations, finalResidual, converged, unknowns, nnz/row, and
 // ns/(unknown*iteration) (the console appends "s" to it: Google Benchmark's unit for inverted
@@ -158,7 +159,8 @@ void solve(benchmark::State& state, const std::string& yaml, std::size_t target)
         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// The per-solve setup of the incomplete Cholesky preconditioners alone (part of the solve time).
+// The per-solve setup of a preconditioner alone (part of the solve time): the incomplete
+// Cholesky factorisations, and for AMG the copy into hypre and BoomerAMG's hierarchy.
 void setup(benchmark::State& state, const std::string& name, std::size_t target) {
     Case& c = caseFor(target);
     const auto M = mps::Preconditioner::New(
@@ -185,9 +187,9 @@ struct SolverCase {
 int main(int argc, char** argv) {
     const std::string controls = "tolerance: 1e-8, maxIter: 1000000, onFailure: warn";
     // Jacobi needs O(N) iterations in 2D (about 5e4 at N = 1e4, so about 5e5 at 1e5: over ten
-    // minutes per solve), so it runs at 1e4 only. At 1e6 everything but PCG(IC0) takes about one
-    // to three minutes per solve: registered, but bench/run leaves those out unless asked
-    // (--large); PCG(diagonal) tracks CG (the PPE diagonal is nearly constant) and stops at 1e5.
+    // minutes per solve), so it runs at 1e4 only. At 1e6 everything but PCG(IC0) and PCG(AMG)
+    // takes about one to three minutes per solve: registered, but bench/run leaves those out
+    // unless asked (--large); PCG(diagonal) tracks CG (the PPE diagonal is nearly constant) and stops at 1e5.
     // `jacobi(100 sweeps)` is the fixed-sweep reading of the seed's runs "without
     // ICCG": its finalResidual shows how far from a solution that is.
     const std::vector<SolverCase> cases{
@@ -204,6 +206,9 @@ int main(int argc, char** argv) {
          {10000, 100000, 1000000}},
         {"PCG(IC0)",
          "{type: PCG, preconditioner: IC0, " + controls + "}",
+         {10000, 100000, 1000000}},
+        {"PCG(AMG)",
+         "{type: PCG, preconditioner: AMG, " + controls + "}",
          {10000, 100000, 1000000}},
         {"cholmod", "{type: cholmod, " + controls + "}", {10000, 100000, 1000000}},
     };
@@ -224,7 +229,7 @@ int main(int argc, char** argv) {
                 b->Iterations(1)->Repetitions(3);
             }
         }
-        for (const std::string name : {"DIC", "IC0"}) {
+        for (const std::string name : {"DIC", "IC0", "AMG"}) {
             benchmark::RegisterBenchmark(
                 fmt::format("setup/{}/N:{}", name, target).c_str(),
                 [name, target](benchmark::State& state) { setup(state, name, target); })

@@ -101,6 +101,7 @@ std::vector<SolverRow> solveSnapshot(const fs::path& dir, int divisions, double 
         {"PCG + DIC", "{type: PCG, preconditioner: DIC, tolerance: 1.0e-8, maxIter: 200000}"},
         {"PCG + IC0 (ICCG)",
          "{type: PCG, preconditioner: IC0, tolerance: 1.0e-8, maxIter: 200000}"},
+        {"PCG + AMG", "{type: PCG, preconditioner: AMG, tolerance: 1.0e-8, maxIter: 200000}"},
         {"cholmod", "{type: cholmod}"},
     };
     mps::Log::setQuiet(true);
