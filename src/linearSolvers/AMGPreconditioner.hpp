@@ -9,16 +9,17 @@ namespace mps {
 //- Algebraic multigrid, one BoomerAMG V-cycle per apply (`preconditioner: AMG`; Henson & Yang
 //  2002, "BoomerAMG: a parallel algebraic multigrid solver and preconditioner"; hypre reference
 //  manual, HYPRE_BoomerAMG*). Settings (key, default): `coarsening` HMIS, `interpolation` direct
-//  (at most 4 weights per row), `strongThreshold` 0.5, `smoother` symmetricGaussSeidel, `sweeps` 1
+//  (at most 4 weights per row), `strongThreshold` 0.3, `smoother` symmetricGaussSeidel, `sweeps` 1
 //  down and 1 up, `cycles` 1, Gaussian elimination on the coarsest level (at most 9 unknowns).
 //  Coefficients in the map form: `preconditioner: {type: AMG, strongThreshold: 0.25}`.
 //
 //  The defaults are measured on the MPS pressure matrix (KF5 at re = 3.1 l0: 28 neighbours, w =
-//  re/r - 1) rather than taken from hypre (ext+i and 0.25, its value for 2D Laplacians): 0.5
-//  keeps the 8 nearest neighbours (w >= 1.05 of 2.1) as strong, a 9-point strength graph that
-//  coarsens like a 2D Laplacian, and direct interpolation from it is cheap to build; ext+i over
-//  the wide stencil builds denser P and coarse matrices, 1.6 to 3 times the time per solve for
-//  the same 8 or 9 iterations (docs/performance.md).
+//  re/r - 1) rather than taken from hypre (ext+i and 0.25, its value for 2D Laplacians): on a
+//  lattice 0.3 keeps the 8 nearest neighbours (w >= 0.63 of 2.1) as strong, a 9-point strength
+//  graph that coarsens like a 2D Laplacian, and direct interpolation from it is cheap to build;
+//  ext+i over the wide stencil builds denser P and coarse matrices, about twice the setup for
+//  fewer iterations and more time. On a dam-break snapshot 0.3 took the fewest iterations of 0.25
+//  to 0.5 (10 against 12 to 14; docs/performance.md).
 //
 //  SPD, as CG needs: restriction = P^T (Galerkin coarse matrices P^T A P, SPD), the up-sweep is
 //  the adjoint of the down-sweep (forward Gauss-Seidel down, backward up, the same number of
@@ -39,7 +40,7 @@ public:
         Coarsening coarsening = Coarsening::HMIS;
         Interpolation interpolation = Interpolation::direct;
         Smoother smoother = Smoother::symmetricGaussSeidel;
-        double strongThreshold = 0.5; // in (0, 1)
+        double strongThreshold = 0.3; // in (0, 1)
         int sweeps = 1;               // smoothing sweeps per level, down and up (>= 1)
         int cycles = 1;               // V-cycles per apply (>= 1)
 

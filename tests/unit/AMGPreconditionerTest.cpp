@@ -232,7 +232,7 @@ TEST_F(AMGPreconditionerTest, DictionaryDefaultsAndMapForm) {
     EXPECT_EQ(d.coarsening, AMGPreconditioner::Coarsening::HMIS);
     EXPECT_EQ(d.interpolation, AMGPreconditioner::Interpolation::direct);
     EXPECT_EQ(d.smoother, AMGPreconditioner::Smoother::symmetricGaussSeidel);
-    EXPECT_EQ(d.strongThreshold, 0.5);
+    EXPECT_EQ(d.strongThreshold, 0.3);
     EXPECT_EQ(d.sweeps, 1);
     EXPECT_EQ(d.cycles, 1);
 
@@ -256,7 +256,7 @@ TEST_F(AMGPreconditionerTest, DictionaryDefaultsAndMapForm) {
         echo += line + "\n";
     }
     EXPECT_NE(echo.find("preconditioner.coarsening: HMIS (default)"), std::string::npos) << echo;
-    EXPECT_NE(echo.find("preconditioner.strongThreshold: 0.5 (default)"), std::string::npos)
+    EXPECT_NE(echo.find("preconditioner.strongThreshold: 0.3 (default)"), std::string::npos)
         << echo;
 
     // The map form works for the other preconditioners too (they have no coefficients).
