@@ -189,9 +189,9 @@ int main(int argc, char** argv) {
     // Jacobi needs O(N) iterations in 2D (about 5e4 at N = 1e4, so about 5e5 at 1e5: over ten
     // minutes per solve), so it runs at 1e4 only. At 1e6 everything but PCG(IC0) and PCG(AMG)
     // takes about one to three minutes per solve: registered, but bench/run leaves those out
-    // unless asked (--large); PCG(diagonal) tracks CG (the PPE diagonal is nearly constant) and stops at 1e5.
-    // `jacobi(100 sweeps)` is the fixed-sweep reading of the seed's runs "without
-    // ICCG": its finalResidual shows how far from a solution that is.
+    // unless asked (--large); PCG(diagonal) tracks CG (the PPE diagonal is nearly constant)
+    // and stops at 1e5. `jacobi(100 sweeps)` is the fixed-sweep reading of the seed's runs
+    // "without ICCG": its finalResidual shows how far from a solution that is.
     const std::vector<SolverCase> cases{
         {"jacobi", "{type: jacobi, " + controls + "}", {10000}},
         {"jacobi(100 sweeps)",
