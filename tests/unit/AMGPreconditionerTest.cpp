@@ -1,5 +1,6 @@
 #include "linearSolvers/AMGPreconditioner.hpp"
 
+#include "LinearSolverTestSupport.hpp"
 #include "PressureTestSupport.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
@@ -53,20 +54,10 @@ Eigen::VectorXd randomVector(Eigen::Index n, unsigned seed) {
     return v;
 }
 
-std::unique_ptr<LinearSolver> solverFrom(const std::string& yaml) {
-    const Dictionary dict = Dictionary::fromString(yaml, "system/mpsSolution.yaml");
-    auto solver = LinearSolver::New(dict);
-    dict.checkUnknownKeys();
-    return solver;
-}
+using mps::test::solverFrom;
 
 std::string errorOf(const std::string& yaml) {
-    try {
-        solverFrom(yaml);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
+    return mps::test::solverErrorOf(yaml);
 }
 
 const AMGPreconditioner& amgOf(const LinearSolver& solver) {
@@ -145,16 +136,8 @@ TEST_F(AMGPreconditionerTest, IsSymmetricPositiveDefinite) {
         SCOPED_TRACE(amg);
         const auto solver = solverFrom("{type: PCG, preconditioner: " + amg + "}");
         auto& M = const_cast<AMGPreconditioner&>(amgOf(*solver));
-        M.update(A);
-        Eigen::MatrixXd inverse(n, n);
-        Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
-        Eigen::VectorXd z(n);
-        for (Eigen::Index k = 0; k < n; ++k) {
-            e[k] = 1.0;
-            M.apply(e, z);
-            inverse.col(k) = z;
-            e[k] = 0.0;
-        }
+        const Eigen::MatrixXd inverse = mps::test::denseInverse(M, A);
+        ASSERT_EQ(inverse.rows(), n);
         EXPECT_LT((inverse - inverse.transpose()).norm(), 1e-12 * inverse.norm());
         const Eigen::MatrixXd symmetric = 0.5 * (inverse + inverse.transpose());
         const Eigen::VectorXd eigenvalues =

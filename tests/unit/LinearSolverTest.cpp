@@ -1,5 +1,6 @@
 #include "linearSolvers/LinearSolver.hpp"
 
+#include "LinearSolverTestSupport.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
@@ -104,9 +105,7 @@ double normalisedResidual(const SparseMatrix& A, const Eigen::VectorXd& b,
     return (b - A * x).norm() / b.norm();
 }
 
-std::unique_ptr<LinearSolver> solverFrom(const std::string& yaml) {
-    return LinearSolver::New(Dictionary::fromString(yaml, "mpsSolution.yaml"));
-}
+using mps::test::solverFrom;
 
 // The four solvers (and the PCG variants) at a given tolerance.
 std::map<std::string, std::unique_ptr<LinearSolver>> allSolvers(const std::string& controls) {
@@ -122,31 +121,13 @@ std::map<std::string, std::unique_ptr<LinearSolver>> allSolvers(const std::strin
     return s;
 }
 
-// M as a dense matrix, from M^-1 applied to the unit vectors.
+// M as a dense matrix.
 Eigen::MatrixXd denseM(Preconditioner& M, const SparseMatrix& A) {
-    M.update(A);
-    const Eigen::Index n = A.rows();
-    Eigen::MatrixXd inverse(n, n);
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd z(n);
-    for (Eigen::Index k = 0; k < n; ++k) {
-        e[k] = 1.0;
-        M.apply(e, z);
-        inverse.col(k) = z;
-        e[k] = 0.0;
-    }
-    return inverse.inverse();
+    return mps::test::denseInverse(M, A).inverse();
 }
 
 std::string errorOf(const std::string& yaml) {
-    try {
-        const Dictionary dict = Dictionary::fromString(yaml, "mpsSolution.yaml");
-        auto solver = LinearSolver::New(dict);
-        dict.checkUnknownKeys();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
+    return mps::test::solverErrorOf(yaml);
 }
 
 class LinearSolverTest : public ::testing::Test {
