@@ -15,6 +15,7 @@ namespace mps {
 namespace {
 
 const std::array<std::string, 2> dummyRules{"nearestWall", "hydrostatic"};
+const std::array<std::string, 2> projections{"standard", "variational"};
 
 template <int Dim>
 typename DummyPressure<Dim>::Rule readDummyRule(const Dictionary& dict) {
@@ -46,11 +47,20 @@ PressureEquation<Dim>::PressureEquation(const Dictionary& pressureDict,
       clampNegative_(pressureDict.getOrDefault("clampNegative", false)),
       dummy_(readDummyRule<Dim>(pressureDict), transport.rho, transport.g) {
     solver_ = solver ? std::move(solver) : LinearSolver::New(pressureDict.subDict("solver"));
+    const bool variational =
+        pressureDict.getChoiceOrDefault("projection", projections, "standard") == "variational";
+    const double regularisation =
+        variational ? pressureDict.getOrDefault("variationalRegularisation", 0.2, Range::positive())
+                    : 0.0;
     pressureDict.checkUnknownKeys();
 
     const Kernel& kernel = kernelOf(schemes);
     const double l0 = schemes.particleSpacing;
     n0Number_ = referenceDensity<Dim>(kernel, schemes.reNumberDensity(), l0).n0;
+    if (variational) {
+        variational_.emplace(kernel, schemes.reNumberDensity(), l0, n0Number_, transport.rho,
+                             regularisation);
+    }
     n0Gradient_ = referenceDensity<Dim>(kernel, schemes.reGradient(), l0).n0;
     const auto lap = referenceDensity<Dim>(kernel, schemes.reLaplacian(), l0);
     // eq (8): a = 2d/(lambda0 n0_lap), divided by rho for -(1/rho) <lap P>
@@ -101,13 +111,17 @@ PressureEquation<Dim>::solve(ParticleSet<Dim>& set, const NeighbourList& list, d
         x_[static_cast<Eigen::Index>(k)] = p[i]; // warm start from the previous pressure
     }
 
-    if (compressibility_ == 0.0 && m > 0) {
+    if (variational_) {
+        // J J^T couples every cluster that fluid touches; what neither term reaches gets p = 0.
+        variational_->assemble(set.positions(), list, set.kinds(), matrix_.unknownOf(),
+                               matrix_.matrix(), variationalMatrix_, rhs_);
+    } else if (compressibility_ == 0.0 && m > 0) {
         result.singularClusters = treatEnclosedClusters(dt);
     }
 
     result.assemblySeconds = clock.lap();
     if (m > 0) {
-        result.performance = solver_->solve(matrix_.matrix(), rhs_, x_);
+        result.performance = solver_->solve(solvedMatrix(), rhs_, x_);
     } else {
         result.performance.solver = "none (no unknowns)";
         result.performance.converged = true;

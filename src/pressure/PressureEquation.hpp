@@ -11,10 +11,12 @@
 #include "pressure/FreeSurfaceCriterion.hpp"
 #include "pressure/PressureMatrix.hpp"
 #include "pressure/PressureSource.hpp"
+#include "pressure/VariationalProjection.hpp"
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -33,8 +35,9 @@ class PressureEquation {
 public:
     //- pressureDict = the `pressure` sub-dictionary of system/mpsSolution.yaml. Keys (all
     //  optional): source, solver, compressibility, enclosedCompressibility, clampNegative,
-    //  dummyPressure. The solver is LinearSolver::New(pressureDict.solver) unless one is given,
-    //  in which case the `solver` key is not read (and is then an unknown key). Ends with
+    //  dummyPressure, projection (standard | variational) and, with variational,
+    //  variationalRegularisation. The solver is LinearSolver::New(pressureDict.solver) unless one
+    //  is given, in which case the `solver` key is not read (and is then an unknown key). Ends with
     //  pressureDict.checkUnknownKeys().
     PressureEquation(const Dictionary& pressureDict, const MpsSchemes<Dim>& schemes,
                      const TransportProperties<Dim>& transport,
@@ -62,6 +65,12 @@ public:
 
     bool needsPreviousNumberDensity() const { return source_->needsPreviousNumberDensity(); }
 
+    //- The variational projection when `projection: variational` (its gradient then replaces
+    //  the scheme's in the correction), nullptr for the standard MPS pair.
+    const VariationalProjection<Dim>* variational() const {
+        return variational_ ? &*variational_ : nullptr;
+    }
+
     //- Does a solve that did not converge stop the run (`onFailure: stop` of the solver)?
     bool stopOnSolverFailure() const {
         return solver_->controls().onFailure == SolverControls::OnFailure::stop;
@@ -76,8 +85,12 @@ public:
     //- n0 at re_n (free surface and source) and c = 2d/(lambda0 n0_lap rho) of the matrix.
     double referenceNumberDensity() const { return n0Number_; }
     double laplacianCoefficient() const { return laplacianCoefficient_; }
-    //- The last system solved, after the enclosed-cluster treatment.
+    //- The last Laplacian system, after the enclosed-cluster treatment (with `projection:
+    //  variational` the system solved is solvedMatrix(), of the same unknowns).
     const PressureMatrix& matrix() const { return matrix_; }
+    const SparseMatrix& solvedMatrix() const {
+        return variational_ ? variationalMatrix_ : matrix_.matrix();
+    }
     const Eigen::VectorXd& rightHandSide() const { return rhs_; }
     const EnclosedClusters& enclosedClusters() const { return clusters_; }
 
@@ -98,6 +111,8 @@ private:
 
     std::vector<double> b_; // source per particle
     PressureMatrix matrix_;
+    std::optional<VariationalProjection<Dim>> variational_;
+    SparseMatrix variationalMatrix_;
     EnclosedClusters clusters_;
     Eigen::VectorXd rhs_;
     Eigen::VectorXd x_;

@@ -68,8 +68,12 @@ typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Di
     carriesPressure_.resize(n);
     parallelFor(n, [&](std::size_t i) { carriesPressure_[i] = kinds[i] != ParticleKind::dummy; });
     gradP_.resize(n);
-    schemes_.gradient->apply(x, list_, *schemes_.kernel, schemes_.reGradient(), n0Gradient_,
-                             set.pressure(), carriesPressure_, gradP_);
+    if (const auto* variational = pressure_.variational()) {
+        variational->gradient(x, list_, set.pressure(), kinds, gradP_); // its matrix's adjoint
+    } else {
+        schemes_.gradient->apply(x, list_, *schemes_.kernel, schemes_.reGradient(), n0Gradient_,
+                                 set.pressure(), carriesPressure_, gradP_);
+    }
     const double dtOverRho = dt / transport_.rho;
     parallelFor(n, [&](std::size_t i) {
         if (kinds[i] == ParticleKind::fluid) {

@@ -1,0 +1,139 @@
+#include "pressure/VariationalProjection.hpp"
+
+#include "core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+
+namespace mps {
+
+namespace {
+
+//- sum_j |w'(r_j)| r_j over the lattice points j != 0 within re (spacing l0).
+template <int Dim>
+double latticeSlopeMoment(const Kernel& kernel, double re, double l0,
+                          double (*slope)(const Kernel&, double, double)) {
+    const int m = static_cast<int>(std::ceil(re / l0));
+    double sum = 0.0;
+    const int mz = Dim == 3 ? m : 0;
+    for (int a = -m; a <= m; ++a) {
+        for (int b = -m; b <= m; ++b) {
+            for (int e = -mz; e <= mz; ++e) {
+                const double r = l0 * std::sqrt(double(a * a + b * b + e * e));
+                if (r > 0.0 && r < re) {
+                    sum += -slope(kernel, r, re) * r;
+                }
+            }
+        }
+    }
+    return sum;
+}
+
+} // namespace
+
+template <int Dim>
+double VariationalProjection<Dim>::slope(const Kernel& kernel, double r, double re) {
+    if (!(r > 0.0) || r >= re) {
+        return 0.0;
+    }
+    const double h = 1e-6 * re;
+    const double a = std::max(r - h, 0.5 * r);
+    const double b = std::min(r + h, re);
+    return (kernel.weight(b, re) - kernel.weight(a, re)) / (b - a);
+}
+
+template <int Dim>
+VariationalProjection<Dim>::VariationalProjection(const Kernel& kernel, double re, double l0,
+                                                  double n0, double rho, double regularisation)
+    : kernel_(kernel), re_(re), n0_(n0), rho_(rho), mu_(regularisation) {
+    const double moment = latticeSlopeMoment<Dim>(kernel, re, l0, &slope);
+    if (!(moment > 0.0) || !(n0 > 0.0) || !(rho > 0.0) || !(regularisation > 0.0)) {
+        throw Error(fmt::format("variational projection: kernel slope moment {}, n0 {}, rho {} "
+                                "and regularisation {} must be positive",
+                                moment, n0, rho, regularisation));
+    }
+    c_ = Dim * n0 / moment; // exact gradient of a linear field on the lattice
+}
+
+template <int Dim>
+Vector<Dim> VariationalProjection<Dim>::pairSlope(const Vector<Dim>& xf, const Vector<Dim>& xi,
+                                                  double r) const {
+    return (slope(kernel_, r, re_) / r) * (xf - xi);
+}
+
+template <int Dim>
+void VariationalProjection<Dim>::gradient(std::span<const Vector<Dim>> x, const NeighbourList& list,
+                                          std::span<const double> p,
+                                          std::span<const ParticleKind> kinds,
+                                          std::span<Vector<Dim>> grad) const {
+    const double factor = c_ / n0_;
+    for (std::size_t f = 0; f < list.size(); ++f) {
+        Vector<Dim> sum = Vector<Dim>::Zero();
+        if (kinds[f] == ParticleKind::fluid) {
+            forPairs(list, f, [&](std::size_t j, double r) {
+                const double pj = kinds[j] == ParticleKind::dummy ? 0.0 : p[j];
+                // p_j dn_j/dx_f + p_f (the pair's part of dn_f/dx_f)
+                sum += (pj + p[f]) * pairSlope(x[f], x[j], r);
+            });
+        }
+        grad[f] = factor * sum;
+    }
+}
+
+template <int Dim>
+void VariationalProjection<Dim>::assemble(std::span<const Vector<Dim>> x, const NeighbourList& list,
+                                          std::span<const ParticleKind> kinds,
+                                          std::span<const Index> unknownOf,
+                                          const SparseMatrix& laplacian, SparseMatrix& A,
+                                          Eigen::VectorXd& b) {
+    const Index m = laplacian.rows();
+    const double coefficient = c_ / (rho_ * n0_ * n0_);
+    triplets_.clear();
+    for (std::size_t f = 0; f < list.size(); ++f) {
+        if (kinds[f] != ParticleKind::fluid) {
+            continue;
+        }
+        // Column f of J over the unknowns: dn_i/dx_f of each neighbour i, and dn_f/dx_f.
+        column_.clear();
+        Vector<Dim> self = Vector<Dim>::Zero();
+        forPairs(list, f, [&](std::size_t j, double r) {
+            const Vector<Dim> s = pairSlope(x[f], x[j], r);
+            self += s;
+            if (unknownOf[j] >= 0) {
+                column_.emplace_back(unknownOf[j], s);
+            }
+        });
+        if (unknownOf[f] >= 0) {
+            column_.emplace_back(unknownOf[f], self);
+        }
+        for (const auto& [a, ja] : column_) {
+            for (const auto& [c, jc] : column_) {
+                triplets_.emplace_back(a, c, coefficient * ja.dot(jc));
+            }
+        }
+    }
+    for (Index k = 0; k < m; ++k) {
+        for (SparseMatrix::InnerIterator it(laplacian, k); it; ++it) {
+            triplets_.emplace_back(k, it.col(), mu_ * it.value());
+        }
+    }
+    A.resize(m, m);
+    A.setFromTriplets(triplets_.begin(), triplets_.end());
+    double scale = 0.0;
+    for (Index k = 0; k < m; ++k) {
+        scale = std::max(scale, A.coeff(k, k));
+    }
+    for (Index k = 0; k < m; ++k) {
+        if (A.coeff(k, k) == 0.0) {
+            A.coeffRef(k, k) = scale > 0.0 ? scale : 1.0; // reached by neither term: p = 0
+            b[k] = 0.0;
+        }
+    }
+    A.makeCompressed();
+}
+
+template class VariationalProjection<2>;
+template class VariationalProjection<3>;
+
+} // namespace mps

@@ -1,0 +1,74 @@
+#pragma once
+
+#include "core/Types.hpp"
+#include "kernels/Kernel.hpp"
+#include "linearSolvers/SparseMatrix.hpp"
+#include "neighbourSearch/NeighbourList.hpp"
+#include "particles/ParticleKind.hpp"
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+namespace mps {
+
+//- The pressure force as the adjoint of the number-density constraint, with the matrix of the
+//  exact projection that goes with it (`pressure.projection: variational` in mpsSolution.yaml;
+//  docs/numerics.md "Variational projection", docs/stability.md):
+//    grad p_f = (c/n0) sum_i p_i J_if,   J_if = dn_i/dx_f  (f a fluid particle)
+//  the Lagrangian form of Suzuki, Koshizuka & Oka (2007, Hamiltonian MPS), c = d n0 / sum_j
+//  |w'(r_j)| r_j on the lattice so that it is the exact gradient of a linear field there; and
+//    A = (c / (rho n0^2)) J J^T + mu A_lap
+//  so that the displacement -dt^2/rho grad p of A p = b = gamma (n* - n0)/(n0 dt^2) changes n by
+//  -gamma (n* - n0) to first order when mu = 0. J J^T alone has checkerboard null modes; the
+//  MPS Laplacian A_lap (weight mu, `variationalRegularisation`) removes them, and
+//  J^T (J J^T + mu A_lap)^-1 J keeps its eigenvalues in [0, 1): the density correction cannot
+//  amplify a displacement. Dummies carry no pressure here; only fluid particles move.
+template <int Dim>
+class VariationalProjection {
+public:
+    //- re, n0: the number-density radius and its reference density (the constraint's).
+    VariationalProjection(const Kernel& kernel, double re, double l0, double n0, double rho,
+                          double regularisation);
+
+    //- grad[f] for fluid f (zero for the others) from the pressure p.
+    void gradient(std::span<const Vector<Dim>> x, const NeighbourList& list,
+                  std::span<const double> p, std::span<const ParticleKind> kinds,
+                  std::span<Vector<Dim>> grad) const;
+
+    //- A = (c/(rho n0^2)) J J^T + mu laplacian over the unknowns of unknownOf (-1: not one).
+    //  An unknown that neither term reaches (no fluid within re, no neighbour in the Laplacian)
+    //  gets a unit-scale diagonal and b = 0: p = 0 there, where no particle would feel it.
+    void assemble(std::span<const Vector<Dim>> x, const NeighbourList& list,
+                  std::span<const ParticleKind> kinds, std::span<const Index> unknownOf,
+                  const SparseMatrix& laplacian, SparseMatrix& A, Eigen::VectorXd& b);
+
+    double normalisation() const { return c_; }
+    double regularisation() const { return mu_; }
+
+    //- w'(r) by central differences (h = 1e-6 re; one-sided next to re and 0): every kernel of
+    //  Table 1 is smooth inside re, so this is exact to about 1e-9 relative.
+    static double slope(const Kernel& kernel, double r, double re);
+
+private:
+    //- visit(j, r) for each neighbour j of f with 0 < r < re.
+    template <class Visit>
+    void forPairs(const NeighbourList& list, std::size_t f, Visit&& visit) const {
+        const auto neighbours = list.of(f);
+        const auto distances = list.distancesOf(f);
+        for (std::size_t q = 0; q < neighbours.size(); ++q) {
+            if (distances[q] > 0.0 && distances[q] < re_) {
+                visit(static_cast<std::size_t>(neighbours[q]), distances[q]);
+            }
+        }
+    }
+    //- J_if for a neighbour i of f at distance r (i != f): w'(r) (x_f - x_i)/r.
+    Vector<Dim> pairSlope(const Vector<Dim>& xf, const Vector<Dim>& xi, double r) const;
+
+    const Kernel& kernel_;
+    double re_, n0_, rho_, mu_, c_;
+    std::vector<Eigen::Triplet<double, Index>> triplets_;
+    std::vector<std::pair<Index, Vector<Dim>>> column_;
+};
+
+} // namespace mps

@@ -1,0 +1,199 @@
+#include "pressure/VariationalProjection.hpp"
+
+#include "IoTestSupport.hpp"
+#include "PressureTestSupport.hpp"
+#include "operators/NumberDensity.hpp"
+#include "operators/ReferenceDensity.hpp"
+#include "pressure/PressureEquation.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace mps;
+
+namespace {
+
+constexpr double rho = 1000.0;
+
+struct Lattice {
+    MpsSchemes<2> schemes = test::schemes2();
+    double re = schemes.reNumberDensity();
+    double n0 = referenceDensity<2>(*schemes.kernel, re, test::spacing).n0;
+    ParticleSet<2> set;
+    NeighbourList list;
+
+    //- n x n fluid sites, each moved by up to jitter l0 in x and y (fixed seed).
+    Lattice(int n, double jitter) {
+        set = test::latticeSet(n, n, [](int, int) { return ParticleKind::fluid; });
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> shift(-jitter, jitter);
+        for (auto& x : set.positions()) {
+            x += test::spacing * Vector<2>(shift(random), shift(random));
+        }
+        list = test::neighbourList(set, schemes.reLargest());
+    }
+    VariationalProjection<2> projection(double mu = 0.2) const {
+        return VariationalProjection<2>(*schemes.kernel, re, test::spacing, n0, rho, mu);
+    }
+    //- Unknowns: the sites at least `ring` rows from the edge (the outer rings carry p = 0).
+    std::vector<Index> interior(int n, int ring) const {
+        std::vector<Index> unknownOf(set.size(), -1);
+        Index next = 0;
+        for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+                if (i >= ring && j >= ring && i < n - ring && j < n - ring) {
+                    unknownOf[static_cast<std::size_t>(j * n + i)] = next++;
+                }
+            }
+        }
+        return unknownOf;
+    }
+};
+
+Index countUnknowns(const std::vector<Index>& unknownOf) {
+    return static_cast<Index>(
+        std::count_if(unknownOf.begin(), unknownOf.end(), [](Index k) { return k >= 0; }));
+}
+
+} // namespace
+
+// The normalisation c makes the force the exact gradient of a linear field on the lattice.
+TEST(VariationalProjection, GradientOfALinearFieldIsExactOnTheLattice) {
+    const int n = 11;
+    Lattice lattice(n, 0.0);
+    const auto projection = lattice.projection();
+    const Vector<2> a(1234.0, -5678.0);
+    std::vector<double> p(lattice.set.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p[i] = 100.0 + a.dot(lattice.set.positions()[i]);
+    }
+    std::vector<Vector<2>> grad(p.size());
+    projection.gradient(lattice.set.positions(), lattice.list, p, lattice.set.kinds(), grad);
+    const std::size_t centre = (n / 2) * n + n / 2;
+    EXPECT_LT((grad[centre] - a).norm(), 1e-7 * a.norm());
+}
+
+// The matrix is the adjoint of the force: p^T (A - mu L) p = sum_f |grad_f|^2 / (rho c) for any
+// p that vanishes off the unknowns, on a disordered set (this is what makes the projection exact).
+TEST(VariationalProjection, MatrixIsTheForcesGramMatrix) {
+    const int n = 12;
+    Lattice lattice(n, 0.15);
+    auto projection = lattice.projection();
+    const auto unknownOf = lattice.interior(n, 2);
+    const Index m = countUnknowns(unknownOf);
+    const SparseMatrix noLaplacian(m, m);
+    SparseMatrix A;
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(m);
+    projection.assemble(lattice.set.positions(), lattice.list, lattice.set.kinds(), unknownOf,
+                        noLaplacian, A, b);
+    ASSERT_EQ(A.rows(), m);
+    EXPECT_EQ(b, Eigen::VectorXd::Ones(m)); // every unknown is reached by J J^T
+    EXPECT_LT((SparseMatrix(A.transpose()) - A).norm(), 1e-12 * A.norm());
+
+    std::mt19937 random(3);
+    std::normal_distribution<double> value(0.0, 1000.0);
+    for (int trial = 0; trial < 3; ++trial) {
+        std::vector<double> p(lattice.set.size(), 0.0);
+        Eigen::VectorXd pu(m);
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (unknownOf[i] >= 0) {
+                p[i] = value(random);
+                pu[unknownOf[i]] = p[i];
+            }
+        }
+        std::vector<Vector<2>> grad(p.size());
+        projection.gradient(lattice.set.positions(), lattice.list, p, lattice.set.kinds(), grad);
+        double force = 0.0;
+        for (const auto& g : grad) {
+            force += g.squaredNorm();
+        }
+        force /= rho * projection.normalisation();
+        EXPECT_NEAR(pu.dot(A * pu), force, 1e-10 * force);
+    }
+}
+
+namespace {
+
+//- |n - n0| over the unknowns after one displacement -dt^2/rho grad p with A p = (n* - n0)/(n0
+//  dt^2) (gamma = 1, mu = 1e-9 with the identity for L), relative to before, on a lattice
+//  jittered by `jitter` l0.
+double densityErrorLeft(double jitter) {
+    const int n = 14;
+    Lattice lattice(n, jitter);
+    auto projection = lattice.projection(1e-9);
+    const auto unknownOf = lattice.interior(n, 3);
+    const Index m = countUnknowns(unknownOf);
+    const double dt = 1e-3;
+    std::vector<double> density(lattice.set.size());
+    const auto densityError = [&](const NeighbourList& list) {
+        numberDensity(list, *lattice.schemes.kernel, lattice.re, density);
+        Eigen::VectorXd e(m);
+        for (std::size_t i = 0; i < density.size(); ++i) {
+            if (unknownOf[i] >= 0) {
+                e[unknownOf[i]] = density[i] - lattice.n0;
+            }
+        }
+        return e;
+    };
+    const Eigen::VectorXd before = densityError(lattice.list);
+    Eigen::VectorXd b = before / (lattice.n0 * dt * dt);
+    SparseMatrix identity(m, m);
+    identity.setIdentity();
+    SparseMatrix A;
+    projection.assemble(lattice.set.positions(), lattice.list, lattice.set.kinds(), unknownOf,
+                        identity, A, b);
+    const Eigen::VectorXd pu = Eigen::MatrixXd(A).ldlt().solve(b);
+    std::vector<double> p(lattice.set.size(), 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (unknownOf[i] >= 0) {
+            p[i] = pu[unknownOf[i]];
+        }
+    }
+    std::vector<Vector<2>> grad(p.size());
+    projection.gradient(lattice.set.positions(), lattice.list, p, lattice.set.kinds(), grad);
+    for (std::size_t f = 0; f < grad.size(); ++f) {
+        lattice.set.positions()[f] -= (dt * dt / rho) * grad[f];
+    }
+    const auto after = densityError(test::neighbourList(lattice.set, lattice.schemes.reLargest()));
+    return after.norm() / before.norm();
+}
+
+} // namespace
+
+// The projection: that displacement removes the unknowns' number-density error up to second
+// order: what is left is a few percent and halves with the disorder (a first-order mismatch of
+// force and matrix, as between the MPS gradient and Laplacian, would leave a fixed fraction).
+TEST(VariationalProjection, DisplacementRemovesTheDensityErrorToSecondOrder) {
+    const double coarse = densityErrorLeft(0.02);
+    const double fine = densityErrorLeft(0.01);
+    EXPECT_LT(coarse, 0.05);
+    EXPECT_GT(fine / coarse, 0.35);
+    EXPECT_LT(fine / coarse, 0.65);
+}
+
+TEST(VariationalProjection, SelectedAndCheckedInTheDictionary) {
+    const auto schemes = test::schemes2();
+    const auto transport = test::water<2>();
+    const auto equation = [&](const std::string& yaml) {
+        return PressureEquation<2>(Dictionary::fromString(yaml, "system/mpsSolution.yaml"), schemes,
+                                   transport, *schemes.freeSurface,
+                                   std::make_unique<test::LdltTestSolver>());
+    };
+    EXPECT_EQ(equation("source: numberDensity\n").variational(), nullptr);
+    const auto variational = equation("projection: variational\n");
+    ASSERT_NE(variational.variational(), nullptr);
+    EXPECT_EQ(variational.variational()->regularisation(), 0.2);
+    EXPECT_EQ(equation("projection: variational\nvariationalRegularisation: 0.05\n")
+                  .variational()
+                  ->regularisation(),
+              0.05);
+    const std::string bad = test::errorOf([&] { equation("projection: exact\n"); });
+    EXPECT_NE(bad.find("system/mpsSolution.yaml:1"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("variational"), std::string::npos) << bad;
+    const std::string zero =
+        test::errorOf([&] { equation("projection: variational\nvariationalRegularisation: 0\n"); });
+    EXPECT_NE(zero.find("variationalRegularisation"), std::string::npos) << zero;
+    const std::string unused = test::errorOf([&] { equation("variationalRegularisation: 0.1\n"); });
+    EXPECT_NE(unused.find("variationalRegularisation"), std::string::npos) << unused;
+}
