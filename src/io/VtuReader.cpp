@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <exception>
+#include <fstream>
 #include <optional>
+#include <string>
 #include <system_error>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -121,6 +124,8 @@ void readKinds(const std::filesystem::path& file, vtkDataArray* array,
     }
 }
 
+void checkPointArraySizes(const std::filesystem::path& file, vtkXMLDataParser* parser);
+
 //- VTK 9.1's reader dereferences a null array when an entry of the FieldData element has no
 //  data type it knows (vtkXMLReader::ReadXMLInformation): a segmentation fault, found by fuzzing
 //  (tests/fuzz/crashes/VtuReaderFuzz/crash-0921ced6...). Parse the XML part once more beforehand
@@ -145,6 +150,65 @@ void checkFieldDataTypes(const std::filesystem::path& file) {
             const char* name = entry->GetAttribute("Name");
             fail(file, fmt::format("field data entry {} ('{}') has no valid data type", i + 1,
                                    name != nullptr ? name : ""));
+        }
+    }
+    checkPointArraySizes(file, parser);
+}
+
+//- In a file of raw, uncompressed appended data (what writeVtu writes), the block of every
+//  point array must hold NumberOfPoints x components values: VTK reads NumberOfPoints values and
+//  ignores the rest, so a damaged NumberOfPoints would silently drop particles. (Other encodings
+//  are left to VTK.) parser: the XML part of the file, parsed.
+void checkPointArraySizes(const std::filesystem::path& file, vtkXMLDataParser* parser) {
+    vtkXMLDataElement* root = parser->GetRootElement();
+    vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
+    const char* encoding = appended != nullptr ? appended->GetAttribute("encoding") : nullptr;
+    if (root->GetAttribute("compressor") != nullptr || encoding == nullptr ||
+        std::string(encoding) != "raw") {
+        return;
+    }
+    const char* headerType = root->GetAttribute("header_type");
+    const int headerBytes = headerType != nullptr && std::string(headerType) == "UInt64" ? 8 : 4;
+    vtkXMLDataElement* grid = root->FindNestedElementWithName("UnstructuredGrid");
+    vtkXMLDataElement* piece = grid != nullptr ? grid->FindNestedElementWithName("Piece") : nullptr;
+    vtkIdType points = 0;
+    if (piece == nullptr || piece->GetScalarAttribute("NumberOfPoints", points) == 0) {
+        return; // VTK itself reports a missing piece or count
+    }
+    std::ifstream in(file, std::ios::binary);
+    for (const char* section : {"PointData", "Points"}) {
+        vtkXMLDataElement* arrays = piece->FindNestedElementWithName(section);
+        for (int i = 0; arrays != nullptr && i < arrays->GetNumberOfNestedElements(); ++i) {
+            vtkXMLDataElement* array = arrays->GetNestedElement(i);
+            const char* format = array->GetAttribute("format");
+            vtkTypeInt64 offset = 0;
+            int type = 0;
+            if (format == nullptr || std::string(format) != "appended" ||
+                array->GetScalarAttribute("offset", offset) == 0 ||
+                array->GetWordTypeAttribute("type", type) == 0) {
+                continue;
+            }
+            int components = 1;
+            array->GetScalarAttribute("NumberOfComponents", components);
+            const auto expected = static_cast<std::uint64_t>(points) *
+                                  static_cast<std::uint64_t>(std::max(components, 1)) *
+                                  static_cast<std::uint64_t>(vtkDataArray::GetDataTypeSize(type));
+            std::uint64_t bytes = 0;
+            in.seekg(parser->GetAppendedDataPosition() + offset);
+            in.read(reinterpret_cast<char*>(&bytes), headerBytes); // little-endian, as written
+            if (!in) {
+                fail(
+                    file,
+                    fmt::format(
+                        "the data of array '{}' lies beyond the end of the file (is it truncated?)",
+                        array->GetAttribute("Name")));
+            }
+            if (bytes != expected) {
+                fail(file,
+                     fmt::format("array '{}' holds {} bytes, but NumberOfPoints = {} with {} "
+                                 "component(s) makes {}: the file is damaged",
+                                 array->GetAttribute("Name"), bytes, points, components, expected));
+            }
         }
     }
 }

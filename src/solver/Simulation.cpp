@@ -113,6 +113,7 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
     // judged.
     const std::string startName = std::filesystem::relative(startFile, caseDir_).string();
     checkFinite(particles_, startName);
+    checkHasFluid(particles_, startName);
     if (!particles_.hasScalarField("freeSurface")) {
         checkParticleSpacing(particles_, schemes_.particleSpacing, startName, dictionaries_[1]);
     }

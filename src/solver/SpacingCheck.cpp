@@ -90,6 +90,17 @@ void checkFinite(const ParticleSet<Dim>& set, const std::string& where) {
 }
 
 template <int Dim>
+void checkHasFluid(const ParticleSet<Dim>& set, const std::string& where) {
+    const auto& kinds = set.kinds();
+    if (std::none_of(kinds.begin(), kinds.end(),
+                     [](ParticleKind k) { return k == ParticleKind::fluid; })) {
+        throw Error(fmt::format("{}: no fluid particles ({} particles in all): nothing to solve; "
+                                "regenerate it (mpsGenerateParticles) or start from another time",
+                                where, set.size()));
+    }
+}
+
+template <int Dim>
 int dummyDepth(const ParticleSet<Dim>& set, double l0, int limit) {
     std::vector<char> dummy;
     const auto points = wallsAnd(set, ParticleKind::dummy, dummy);
@@ -141,6 +152,8 @@ template void checkParticleSpacing(const ParticleSet<3>&, double, const std::str
                                    const Dictionary&);
 template void checkFinite(const ParticleSet<2>&, const std::string&);
 template void checkFinite(const ParticleSet<3>&, const std::string&);
+template void checkHasFluid(const ParticleSet<2>&, const std::string&);
+template void checkHasFluid(const ParticleSet<3>&, const std::string&);
 template int dummyDepth(const ParticleSet<2>&, double, int);
 template int dummyDepth(const ParticleSet<3>&, double, int);
 template void checkDummyDepth(const ParticleSet<2>&, double, double, const std::string&);

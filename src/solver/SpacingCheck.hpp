@@ -28,6 +28,11 @@ void checkParticleSpacing(const ParticleSet<Dim>& set, double l0, const std::str
 template <int Dim>
 void checkFinite(const ParticleSet<Dim>& set, const std::string& where);
 
+//- Throws mps::Error, naming `where`, when the file holds no fluid particle (nothing to solve:
+//  an empty or damaged file, or fluid blocks that all missed the lattice).
+template <int Dim>
+void checkHasFluid(const ParticleSet<Dim>& set, const std::string& where);
+
 //- The deepest layer of dummy particles behind the walls, in spacings: the largest Chebyshev
 //  distance (max over the axes, so corners count like sides) from a dummy particle to its
 //  nearest wall-like particle, rounded; 0 without dummies. Searched up to `limit` spacings.
