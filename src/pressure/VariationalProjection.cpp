@@ -88,7 +88,8 @@ void VariationalProjection<Dim>::assemble(std::span<const Vector<Dim>> x, const 
                                           const SparseMatrix& laplacian, SparseMatrix& A,
                                           Eigen::VectorXd& b) {
     const Index m = laplacian.rows();
-    const double coefficient = c_ / (rho_ * n0_ * n0_);
+    const double unitWeight = 1.0 / (1.0 + mu_); // smooth modes, where J J^T ~ A_lap: weight 1
+    const double coefficient = unitWeight * c_ / (rho_ * n0_ * n0_);
     triplets_.clear();
     for (std::size_t f = 0; f < list.size(); ++f) {
         if (kinds[f] != ParticleKind::fluid) {
@@ -115,7 +116,7 @@ void VariationalProjection<Dim>::assemble(std::span<const Vector<Dim>> x, const 
     }
     for (Index k = 0; k < m; ++k) {
         for (SparseMatrix::InnerIterator it(laplacian, k); it; ++it) {
-            triplets_.emplace_back(k, it.col(), mu_ * it.value());
+            triplets_.emplace_back(k, it.col(), unitWeight * mu_ * it.value());
         }
     }
     A.resize(m, m);

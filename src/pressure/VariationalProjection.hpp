@@ -18,12 +18,14 @@ namespace mps {
 //    grad p_f = (c/n0) sum_i p_i J_if,   J_if = dn_i/dx_f  (f a fluid particle)
 //  the Lagrangian form of Suzuki, Koshizuka & Oka (2007, Hamiltonian MPS), c = d n0 / sum_j
 //  |w'(r_j)| r_j on the lattice so that it is the exact gradient of a linear field there; and
-//    A = (c / (rho n0^2)) J J^T + mu A_lap
+//    A = [(c / (rho n0^2)) J J^T + mu A_lap] / (1 + mu)
 //  so that the displacement -dt^2/rho grad p of A p = b = gamma (n* - n0)/(n0 dt^2) changes n by
 //  -gamma (n* - n0) to first order when mu = 0. J J^T alone has checkerboard null modes; the
 //  MPS Laplacian A_lap (weight mu, `variationalRegularisation`) removes them, and
 //  J^T (J J^T + mu A_lap)^-1 J keeps its eigenvalues in [0, 1): the density correction cannot
-//  amplify a displacement. Dummies carry no pressure here; only fluid particles move.
+//  amplify a displacement. The 1/(1 + mu) gives smooth modes, where J J^T ~ A_lap, weight one
+//  (without it the run-up wave ran 2.3% slower). Dummies carry no pressure here; only fluid
+//  particles move.
 template <int Dim>
 class VariationalProjection {
 public:
@@ -36,7 +38,8 @@ public:
                   std::span<const double> p, std::span<const ParticleKind> kinds,
                   std::span<Vector<Dim>> grad) const;
 
-    //- A = (c/(rho n0^2)) J J^T + mu laplacian over the unknowns of unknownOf (-1: not one).
+    //- A = [(c/(rho n0^2)) J J^T + mu laplacian] / (1 + mu) over the unknowns of unknownOf (-1: not
+    //one).
     //  An unknown that neither term reaches (no fluid within re, no neighbour in the Laplacian)
     //  gets a unit-scale diagonal and b = 0: p = 0 there, where no particle would feel it.
     void assemble(std::span<const Vector<Dim>> x, const NeighbourList& list,

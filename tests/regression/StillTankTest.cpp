@@ -42,7 +42,7 @@ std::vector<double> fluidSpeeds(const std::string& projection) {
 } // namespace
 
 // Measured (2026-12-18; PCG + IC0): largest fluid speed at 0.5, 0.75, 1 s, standard 0.090,
-// 0.157, 0.245 m/s (growing), variational 0.042, 0.042, 0.025 m/s (sqrt(gH) = 0.99 m/s). The
+// 0.157, 0.245 m/s (growing), variational 0.025, 0.013, 0.007 m/s (sqrt(gH) = 0.99 m/s). The
 // run is deterministic, but chaotic in its settings, so the bounds leave about a factor of two:
 // variational below 0.08 m/s at every time and at most 0.35 of the standard pair's largest.
 TEST(StillTank, VariationalProjectionKeepsTheWaterStillWhereTheStandardPairDoesNot) {

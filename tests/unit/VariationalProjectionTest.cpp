@@ -74,8 +74,9 @@ TEST(VariationalProjection, GradientOfALinearFieldIsExactOnTheLattice) {
     EXPECT_LT((grad[centre] - a).norm(), 1e-7 * a.norm());
 }
 
-// The matrix is the adjoint of the force: p^T (A - mu L) p = sum_f |grad_f|^2 / (rho c) for any
-// p that vanishes off the unknowns, on a disordered set (this is what makes the projection exact).
+// The matrix is the adjoint of the force: p^T A p = sum_f |grad_f|^2 / (rho c (1 + mu)) for any
+// p that vanishes off the unknowns (here with no Laplacian term), on a disordered set: this is
+// what makes the projection exact.
 TEST(VariationalProjection, MatrixIsTheForcesGramMatrix) {
     const int n = 12;
     Lattice lattice(n, 0.15);
@@ -108,7 +109,7 @@ TEST(VariationalProjection, MatrixIsTheForcesGramMatrix) {
         for (const auto& g : grad) {
             force += g.squaredNorm();
         }
-        force /= rho * projection.normalisation();
+        force /= rho * projection.normalisation() * (1.0 + projection.regularisation());
         EXPECT_NEAR(pu.dot(A * pu), force, 1e-10 * force);
     }
 }
