@@ -1,12 +1,20 @@
-# numericValues.awk: list every number of a YAML dictionary, with where it is and what it is.
-#   awk -f numericValues.awk system/controlDict.yaml
-# prints one line per number: LINE<TAB>COLUMN<TAB>LENGTH<TAB>PATH<TAB>VALUE, where PATH is the key
+# dictionaryItems.awk: list every number, or every key, of a YAML dictionary, with where it is.
+#   awk -f dictionaryItems.awk system/controlDict.yaml              (numbers)
+#   awk -v list=keys -f dictionaryItems.awk system/controlDict.yaml (keys)
+# Numbers: one line per number: LINE<TAB>COLUMN<TAB>LENGTH<TAB>PATH<TAB>VALUE, where PATH is the key
 # path as mps::Dictionary names it in its errors (endTime, blowUp.domainMargin, fluid[0].max[1],
 # freeSurface.beta, functions.runUp.stations.a.x): block maps and block lists by their indentation,
 # flow maps and flow lists written on one line ({criterion: numberDensity, beta: 0.97}, [0.0, 0.0])
 # by their brackets. A list item's component index [k] is the last part of PATH. Used by
 # checkEveryKeyRange; a number inside a string or a flow collection spread over several lines is
 # not listed (the tutorials' dictionaries have neither).
+# Keys: one line per key, block keys and keys of one-line flow maps alike:
+#   LINE<TAB>COLUMN<TAB>KEYLENGTH<TAB>KIND<TAB>SPAN<TAB>ENDLINE<TAB>PATH
+# KIND "block": the key starts a line (or follows its "- "), and the key with its value are the
+# line's text from COLUMN on and the lines after it up to ENDLINE (a block value's lines, deeper
+# than the key). KIND "flow": the key is inside a one-line flow map, and "key: value" is the SPAN
+# characters from COLUMN (the separating comma not included). Used by checkEveryKeyMisspelt and
+# checkEveryKeyMissing.
 
 function isNumber(s) {
     return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/
@@ -31,14 +39,42 @@ function popTo(col, keepItemAt) {
     }
 }
 
+# A key of a flow map ends at position p (its "," or closing bracket): list it with its value.
+function flowKey(text, p, base, top, ctxType, ctxKey, ctxIndex, keyStart,    q, end, span) {
+    if (list != "keys" || ctxType[top] != "{" || ctxKey[top] == "") return
+    q = base
+    for (end = 1; end <= top; ++end) {
+        q = q (ctxType[end] == "[" ? "[" ctxIndex[end] "]" : "." ctxKey[end])
+    }
+    span = substr(text, keyStart[top], p - keyStart[top])
+    sub(/ +$/, "", span)
+    addKey(NR, keyStart[top], length(ctxKey[top]), "flow", length(span), NR, q)
+}
+
+function addKey(ln, col, len, kind, span, endLine, path) {
+    ++nKeys
+    keyText[nKeys] = ln "\t" col "\t" len "\t" kind "\t" span
+    keyEnd[nKeys] = endLine
+    keyPath[nKeys] = path
+}
+
+# Block keys whose value is on the lines below wait for the first line not inside their value.
+function closeBlocks(f, dash) {
+    while (nOpen > 0 && (openColumn[nOpen] > f || (openColumn[nOpen] == f && !dash))) {
+        keyEnd[openKey[nOpen]] = lastContent
+        --nOpen
+    }
+}
+
 function emit(col, len, path, value) {
+    if (list == "keys") return
     if (isNumber(value)) {
         printf "%d\t%d\t%d\t%s\t%s\n", NR, col, len, path, value
     }
 }
 
 # One flow collection starting at text position pos (1-based) of line, inside the key path base.
-function flow(text, pos, base,    n, c, ctxType, ctxKey, ctxIndex, top, p, start, tok, end, q) {
+function flow(text, pos, base,    n, c, ctxType, ctxKey, ctxIndex, keyStart, top, p, start, tok, end, q) {
     top = 0
     n = length(text)
     p = pos
@@ -54,8 +90,9 @@ function flow(text, pos, base,    n, c, ctxType, ctxKey, ctxIndex, top, p, start
             ++p
             continue
         }
-        if (c == "}" || c == "]") { --top; ++p; if (top == 0) break; continue }
+        if (c == "}" || c == "]") { flowKey(text, p, base, top, ctxType, ctxKey, ctxIndex, keyStart); --top; ++p; if (top == 0) break; continue }
         if (c == ",") {
+            flowKey(text, p, base, top, ctxType, ctxKey, ctxIndex, keyStart)
             if (ctxType[top] == "[") { ++ctxIndex[top] } else { ctxKey[top] = "" }
             ++p
             continue
@@ -72,6 +109,7 @@ function flow(text, pos, base,    n, c, ctxType, ctxKey, ctxIndex, top, p, start
         sub(/ +$/, "", tok)
         if (c == ":" && ctxType[top] == "{") {
             ctxKey[top] = tok
+            keyStart[top] = start
             ++p
             continue
         }
@@ -83,7 +121,14 @@ function flow(text, pos, base,    n, c, ctxType, ctxKey, ctxIndex, top, p, start
     }
 }
 
-BEGIN { depth = 0 }
+BEGIN { depth = 0; nKeys = 0; nOpen = 0; lastContent = 0 }
+
+END {
+    closeBlocks(0, 0)
+    for (k = 1; k <= nKeys; ++k) {
+        printf "%s\t%d\t%s\n", keyText[k], keyEnd[k], keyPath[k]
+    }
+}
 
 {
     line = $0
@@ -91,6 +136,8 @@ BEGIN { depth = 0 }
     match(line, /^ */)
     col = RLENGTH + 1
     rest = substr(line, col)
+    closeBlocks(col, substr(rest, 1, 2) == "- " || rest == "-")
+    lastContent = NR
     # block list items: "- " (possibly several on one line)
     while (substr(rest, 1, 2) == "- ") {
         popTo(col, 1)
@@ -129,6 +176,14 @@ BEGIN { depth = 0 }
     vpos += RLENGTH
     value = substr(value, RLENGTH + 1)
     first = substr(value, 1, 1)
+    if (list == "keys") {
+        addKey(NR, col, length(key), "block", 0, NR, path)
+        if (first == "" || first == "#") {
+            ++nOpen
+            openColumn[nOpen] = col
+            openKey[nOpen] = nKeys
+        }
+    }
     if (first == "{" || first == "[") {
         flow(line, vpos, path)
     } else if (first != "" && first != "#") {
