@@ -51,6 +51,9 @@ struct Dictionary::Shared {
     std::set<std::string> known;
     // Per dictionary path, the keys known there, in the order first asked (for error listings).
     std::map<std::string, std::vector<std::string>> knownByLevel;
+    // Per dictionary path, the keys asked for (found, getOrDefault, ...) but absent there: a key
+    // present beside one of them and close to it is most likely the same key misspelt.
+    std::map<std::string, std::set<std::string>> absentByLevel;
     struct Echo {
         std::string path;
         std::string value;
@@ -101,6 +104,15 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     }
     return row[b.size()];
 }
+
+// "found 'bodyy' at file:17:5: misspelt 'body'?" for each key of the map node (at path) that was
+// not read and is close to a key asked for there but absent (skip: a key the caller names itself).
+// A reader that fails because a key is missing (or defaulted, then contradicted) runs before the
+// unknown-key check that would name the misspelling: this says it at once.
+std::string misspeltHint(const YAML::Node& node, const std::string& path,
+                         const std::set<std::string>& known,
+                         const std::map<std::string, std::set<std::string>>& absentByLevel,
+                         const std::string& fileName, const std::string& skip);
 
 // Checks of the whole tree, once, before anything reads it.
 //
@@ -281,7 +293,10 @@ std::string Dictionary::location() const {
 
 std::string Dictionary::location(const std::string& key) const {
     const YAML::Node value = child(key);
-    if (value.IsDefined() && !value.IsNull()) {
+    // a scalar or a flow collection where it is; a block map at its key, whose line names it
+    // (its value's first line is its first key's)
+    if (value.IsDefined() && !value.IsNull() &&
+        !(value.IsMap() && value.Style() == YAML::EmitterStyle::Block)) {
         return markText(fileName(), value.Mark());
     }
     if (node_->IsMap()) {
@@ -295,11 +310,13 @@ std::string Dictionary::location(const std::string& key) const {
 }
 
 void Dictionary::fail(const std::string& key, const std::string& message) const {
+    const std::string hint =
+        misspeltHint(*node_, path_, shared_->known, shared_->absentByLevel, fileName(), "");
     if (key.empty()) {
         const std::string where = path_.empty() ? "" : fmt::format("'{}': ", path_);
-        throw Error(fmt::format("{}: {}{}", location(), where, message));
+        throw Error(fmt::format("{}: {}{}{}", location(), where, message, hint));
     }
-    throw Error(fmt::format("{}: key '{}': {}", location(key), childPath(key), message));
+    throw Error(fmt::format("{}: key '{}': {}{}", location(key), childPath(key), message, hint));
 }
 
 void Dictionary::failPair(const std::string& key, const std::string& otherKey,
@@ -326,7 +343,11 @@ bool Dictionary::found(const std::string& key) const {
     if (shared_->known.insert(path).second) {
         shared_->knownByLevel[path_].push_back(key);
     }
-    return child(key).IsDefined();
+    const bool present = child(key).IsDefined();
+    if (!present) {
+        shared_->absentByLevel[path_].insert(key);
+    }
+    return present;
 }
 
 bool Dictionary::isDict(const std::string& key) const {
@@ -356,6 +377,10 @@ YAML::Node Dictionary::required(const std::string& key) const {
                                        markText(fileName(), kv.first.Mark()));
             }
         }
+        // and keys defaulted before it ('typee' beside a defaulted 'type': the box that type
+        // defaults to needs a 'min' the ramp does not have)
+        message +=
+            misspeltHint(*node_, path_, shared_->known, shared_->absentByLevel, fileName(), key);
         throw Error(message);
     }
     return value;
@@ -675,6 +700,34 @@ std::vector<Dictionary> Dictionary::dictListOrEmpty(const std::string& key) cons
     }
     return dictList(key);
 }
+
+namespace {
+std::string misspeltHint(const YAML::Node& node, const std::string& path,
+                         const std::set<std::string>& known,
+                         const std::map<std::string, std::set<std::string>>& absentByLevel,
+                         const std::string& fileName, const std::string& skip) {
+    std::string hint;
+    const auto absent = absentByLevel.find(path);
+    if (absent == absentByLevel.end() || !node.IsMap()) {
+        return hint;
+    }
+    for (const auto& kv : node) {
+        const std::string present = kv.first.Scalar();
+        if (known.contains(path.empty() ? present : path + "." + present)) {
+            continue;
+        }
+        for (const auto& wanted : absent->second) {
+            // closer for short keys: 'toe' is not 'type' misspelt, nor 'x' 'y'
+            const std::size_t most = wanted.size() < 3 ? 0 : (wanted.size() < 6 ? 1 : 2);
+            if (wanted != skip && editDistance(present, wanted) <= most) {
+                hint += fmt::format("\n  found '{}' at {}: misspelt '{}'?", present,
+                                    markText(fileName, kv.first.Mark()), wanted);
+            }
+        }
+    }
+    return hint;
+}
+} // namespace
 
 // ---- unknown keys and echo ---------------------------------------------------------------------
 

@@ -35,8 +35,8 @@ FieldSnapshot<Dim>::FieldSnapshot(const std::string& name, const Dictionary& dic
       field_(dict.getOrDefault<std::string>("field", "pressure")), range_(readRange(dict)),
       times_(dict, fmt::format("'{}' (fieldSnapshot)", name)) {
     if (!dict.found("times")) {
-        dict.fail("", "give the `times` of the snapshots (a picture at every step would be "
-                      "thousands of files)");
+        dict.fail("times", "give the `times` of the snapshots (a picture at every step would be "
+                           "thousands of files)");
     }
 }
 

@@ -12,7 +12,7 @@ namespace {
 template <int Dim>
 std::vector<std::string> readProbes(const Dictionary& dict, std::vector<Vector<Dim>>& points) {
     if (!dict.isDict("probes")) {
-        dict.fail(dict.found("probes") ? "probes" : "",
+        dict.fail("probes",
                   fmt::format("expected 'probes:' with one 'name: [x, y{}]' line per probe",
                               Dim == 3 ? ", z" : ""));
     }

@@ -19,8 +19,14 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 // The fixed origin, or nothing when the origin is a body's face; exactly one of them is given.
 std::optional<double> readOrigin(const Dictionary& dict) {
     const bool hasOrigin = dict.found("origin");
-    if (hasOrigin == dict.found("body")) {
-        dict.fail(hasOrigin ? "body" : "",
+    if (!hasOrigin && !dict.found("body")) {
+        dict.fail("", fmt::format("missing key '{0}.origin' or '{0}.body': give either 'origin: x' "
+                                  "[m] (a fixed wave maker) or 'body: name' (the wave side of a "
+                                  "moving body of system/generateParticlesDict.yaml)",
+                                  dict.keyPath()));
+    }
+    if (hasOrigin && dict.found("body")) {
+        dict.fail("body",
                   "give either 'origin: x' [m] (a fixed wave maker) or 'body: name' (the wave "
                   "side of a moving body of system/generateParticlesDict.yaml)");
     }

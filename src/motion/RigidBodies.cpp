@@ -26,7 +26,7 @@ RigidBodies<Dim>::RigidBodies(const Dictionary& motionDict,
                               const MotionContext& context, const ParticleSet<Dim>& set)
     : names_(generatedNames), laws_(generatedNames.size()), counts_(generatedNames.size(), 0) {
     if (!motionDict.isDict("bodies")) {
-        motionDict.fail(motionDict.found("bodies") ? "bodies" : "",
+        motionDict.fail("bodies",
                         "expected 'bodies:' with one entry per moving body, e.g. 'box: {motion: "
                         "{type: scottRussell, depth: 0.21}}'");
     }

@@ -146,6 +146,32 @@ TEST(Dictionary, UnknownKeysAreErrorsWithSuggestion) {
     EXPECT_NE(msg.find("accepted keys here: kernel, particleSpacing"), std::string::npos) << msg;
 }
 
+// A reader that fails before the unknown-key check (a key missing, or a default contradicted)
+// names the misspelling beside the key it asked for: the check itself would come too late.
+TEST(Dictionary, AFailureBesideAMisspeltKeyNamesIt) {
+    // 'typee' misspelt: type defaults to box, and the box then misses its 'min'
+    auto ramp = Dictionary::fromString("beach:\n  typee: ramp\n  run: 1\n", "system/g.yaml");
+    const auto beach = ramp.subDict("beach");
+    beach.getOrDefault<std::string>("type", "box");
+    auto msg = errorOf([&] { beach.get<double>("min"); });
+    EXPECT_NE(msg.find("missing required key 'beach.min'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("found 'typee' at system/g.yaml:2:3: misspelt 'type'?"), std::string::npos)
+        << msg;
+    // 'bodyy' misspelt: neither of two alternatives was found
+    auto f = Dictionary::fromString("level: 0.2\nbodyy: box\n", "system/f.yaml");
+    f.get<double>("level");
+    EXPECT_FALSE(f.found("origin") || f.found("body"));
+    msg = errorOf([&] { f.fail("", "give either 'origin' or 'body'"); });
+    EXPECT_NE(msg.find("found 'bodyy' at system/f.yaml:2:1: misspelt 'body'?"), std::string::npos)
+        << msg;
+    // a key that was read, or one far from every absent key, is no misspelling
+    EXPECT_EQ(msg.find("'level'"), std::string::npos) << msg;
+    auto g = Dictionary::fromString("colour: red\n", "system/c.yaml");
+    g.found("body");
+    msg = errorOf([&] { g.fail("", "no body"); });
+    EXPECT_EQ(msg.find("misspelt"), std::string::npos) << msg;
+}
+
 TEST(Dictionary, UnknownKeysInNestedDictionariesAndLists) {
     auto d =
         Dictionary::fromString("a:\n  x: 1\n  y: 2\nl:\n  - x: 1\n  - x: 2\n    z: 3\n", "f.yaml");

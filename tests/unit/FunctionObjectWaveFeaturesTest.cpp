@@ -120,6 +120,8 @@ TEST(WaveFeatures, BadInputIsReported) {
     const ScopedTempDir dir;
     auto message = errorOf([&] { make(dir, "level: 0.2\n"); });
     EXPECT_NE(message.find("give either 'origin: x'"), std::string::npos) << message;
+    EXPECT_NE(message.find("missing key '"), std::string::npos) << message;
+    EXPECT_NE(message.find(".origin' or '"), std::string::npos) << message;
     message = errorOf([&] { make(dir, "level: 0.2\norigin: 0\nbody: box\n"); });
     EXPECT_NE(message.find("key 'body'"), std::string::npos) << message;
     message = errorOf([&] { make(dir, "level: 0.2\nbody: wedge\n"); });
