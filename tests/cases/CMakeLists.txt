@@ -72,6 +72,32 @@ foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup)
     endforeach()
 endforeach()
 
+# Every key of every tutorial dictionary (block keys, keys of one-line flow maps), misspelt, is
+# refused naming the file, its line and the misspelling, unless it is a name the user chooses; and
+# deleted (with its block), is either defaulted (echoed as "(default)" in the dry run) or refused
+# naming the file and the key, as the reviewed everyKeyMisspelt/ and everyKeyMissing/<tutorial>/
+# <dictionary>.expected say: tests/cases/checkEveryKeyMisspelt and checkEveryKeyMissing.
+foreach(kind Misspelt Missing)
+    foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup)
+        set(expected ${CMAKE_CURRENT_SOURCE_DIR}/everyKey${kind}/${tutorial})
+        add_test(NAME everyKey${kind}.${tutorial}.generateParticlesDict
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKey${kind}
+                    $<TARGET_FILE:mpsGenerateParticles> ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
+                    system/generateParticlesDict.yaml ${expected}/generateParticlesDict.expected)
+        foreach(dict system/controlDict system/mpsSchemes system/mpsSolution system/functions
+                     constant/transportProperties constant/momentumTransport
+                     constant/dynamicMotion)
+            if(EXISTS ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/${dict}.yaml)
+                get_filename_component(name ${dict} NAME)
+                add_test(NAME everyKey${kind}.${tutorial}.${name}
+                    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKey${kind} $<TARGET_FILE:mpsFoam>
+                            ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${dict}.yaml
+                            ${expected}/${name}.expected $<TARGET_FILE:mpsGenerateParticles>)
+            endif()
+        endforeach()
+    endforeach()
+endforeach()
+
 # mpsStepSpectrum on an exact answer: the explicit viscous step's relative mode of two particles.
 add_test(NAME tool.stepSpectrum.viscousLimit
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkStepSpectrum $<TARGET_FILE:mpsGenerateParticles>
