@@ -293,10 +293,10 @@ std::string Dictionary::location() const {
 
 std::string Dictionary::location(const std::string& key) const {
     const YAML::Node value = child(key);
-    // a scalar or a flow collection where it is; a block map at its key, whose line names it
-    // (its value's first line is its first key's)
+    // a scalar or a flow collection where it is; a block map or sequence at its key, whose line
+    // names it (its value's first line is its first entry's)
     if (value.IsDefined() && !value.IsNull() &&
-        !(value.IsMap() && value.Style() == YAML::EmitterStyle::Block)) {
+        !((value.IsMap() || value.IsSequence()) && value.Style() == YAML::EmitterStyle::Block)) {
         return markText(fileName(), value.Mark());
     }
     if (node_->IsMap()) {

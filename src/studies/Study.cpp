@@ -136,7 +136,15 @@ Study::Study(const CaseOptions& caseOptions, const StudyOptions& options)
         dict_.parallel = options.parallel;
     }
     for (const auto& parameter : dict_.parameters) {
-        checkCaseKey(caseDir_, parameter.key);
+        try {
+            checkCaseKey(caseDir_, parameter.key);
+        } catch (const Error& e) {
+            // A key of the dictionary (not one of -set) is located at its line.
+            if (dict.found("parameters") && dict.subDict("parameters").found(parameter.key)) {
+                dict.subDict("parameters").fail(parameter.key, e.what());
+            }
+            throw;
+        }
     }
     for (const auto& command : dict_.commands) {
         const std::string app = firstWord(command);

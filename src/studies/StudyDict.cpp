@@ -41,7 +41,7 @@ StudyDict StudyDict::read(const Dictionary& dict) {
     if (s.parameters.empty()) {
         dict.fail("parameters", "give at least one swept key");
     }
-    s.parallel = dict.getIntOrDefault("parallel", 2, Range{1.0, 64.0, true, true});
+    s.parallel = dict.getIntOrDefault("parallel", 2, Range::closed(1.0, 64.0));
     s.commands = dict.getOrDefault<std::vector<std::string>>("commands",
                                                              {"mpsGenerateParticles", "mpsFoam"});
     if (s.commands.empty()) {

@@ -98,6 +98,29 @@ foreach(kind Misspelt Missing)
     endforeach()
 endforeach()
 
+# The study dictionaries (mpsStudy --dict): wrong types and out-of-range numbers. (Misspelt and
+# missing keys are not swept there yet: metric names are the user's and are refused at `pareto`,
+# and the deletion of a key inside a one-line map with a quoted pattern breaks the YAML.)
+foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup)
+    file(GLOB studies RELATIVE ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
+         ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/system/study*.yaml)
+    foreach(study IN LISTS studies)
+        get_filename_component(name ${study} NAME_WE)
+        set(case ${PROJECT_SOURCE_DIR}/tutorials/${tutorial})
+        add_test(NAME everyKey.${tutorial}.${name}
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKey $<TARGET_FILE:mpsStudy> ${case}
+                    ${study})
+        foreach(kind Range)
+            set(expected ${CMAKE_CURRENT_SOURCE_DIR}/everyKey${kind}/${tutorial}/${name}.expected)
+            if(EXISTS ${expected})
+                add_test(NAME everyKey${kind}.${tutorial}.${name}
+                    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKey${kind}
+                            $<TARGET_FILE:mpsStudy> ${case} ${study} ${expected})
+            endif()
+        endforeach()
+    endforeach()
+endforeach()
+
 # mpsStepSpectrum on an exact answer: the explicit viscous step's relative mode of two particles.
 add_test(NAME tool.stepSpectrum.viscousLimit
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkStepSpectrum $<TARGET_FILE:mpsGenerateParticles>

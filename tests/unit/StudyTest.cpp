@@ -47,6 +47,15 @@ void makeCase(const std::filesystem::path& dir) {
 
 } // namespace
 
+// parallel takes 1 to 64 runs at a time, both ends included (1 was refused once).
+TEST(StudyDict, ParallelTakesOneToSixtyFour) {
+    const std::string base = "name: k\nparameters:\n  mpsSchemes.kernel: [KF1]\n";
+    EXPECT_EQ(readStudy(base + "parallel: 1\n").parallel, 1);
+    EXPECT_EQ(readStudy(base + "parallel: 64\n").parallel, 64);
+    EXPECT_THROW(readStudy(base + "parallel: 0\n"), Error);
+    EXPECT_THROW(readStudy(base + "parallel: 65\n"), Error);
+}
+
 TEST(StudyDict, ReadsWithDefaultsAndListsOfAnyYaml) {
     const auto s = readStudy("name: k\nparameters:\n  mpsSchemes.kernel: [KF1, KF5]\n"
                              "  mpsSolution.pressure.solver: [{type: PCG, maxIter: 50}, "
