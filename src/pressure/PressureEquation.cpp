@@ -52,6 +52,12 @@ PressureEquation<Dim>::PressureEquation(const Dictionary& pressureDict,
     const double regularisation =
         variational ? pressureDict.getOrDefault("variationalRegularisation", 0.2, Range::positive())
                     : 0.0;
+    if (variational && compressibility_ > 0.0) {
+        // the shift sits in the Laplacian's diagonal, which the variational matrix weighs by
+        // mu / (1 + mu): it would be weakened silently
+        pressureDict.failPair("projection", "compressibility",
+                              "projection: variational takes no compressibility (use 0)");
+    }
     pressureDict.checkUnknownKeys();
 
     const Kernel& kernel = kernelOf(schemes);

@@ -1,6 +1,7 @@
 #include "pressure/VariationalProjection.hpp"
 
 #include "core/Error.hpp"
+#include "core/Parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -68,7 +69,7 @@ void VariationalProjection<Dim>::gradient(std::span<const Vector<Dim>> x, const 
                                           std::span<const ParticleKind> kinds,
                                           std::span<Vector<Dim>> grad) const {
     const double factor = c_ / n0_;
-    for (std::size_t f = 0; f < list.size(); ++f) {
+    parallelFor(list.size(), [&](std::size_t f) { // each f writes grad[f] only
         Vector<Dim> sum = Vector<Dim>::Zero();
         if (kinds[f] == ParticleKind::fluid) {
             forPairs(list, f, [&](std::size_t j, double r) {
@@ -78,7 +79,7 @@ void VariationalProjection<Dim>::gradient(std::span<const Vector<Dim>> x, const 
             });
         }
         grad[f] = factor * sum;
-    }
+    });
 }
 
 template <int Dim>

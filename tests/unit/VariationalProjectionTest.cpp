@@ -195,6 +195,9 @@ TEST(VariationalProjection, SelectedAndCheckedInTheDictionary) {
     const std::string zero =
         test::errorOf([&] { equation("projection: variational\nvariationalRegularisation: 0\n"); });
     EXPECT_NE(zero.find("variationalRegularisation"), std::string::npos) << zero;
+    const std::string compressible =
+        test::errorOf([&] { equation("projection: variational\ncompressibility: 1.0e-9\n"); });
+    EXPECT_NE(compressible.find("compressibility"), std::string::npos) << compressible;
     const std::string unused = test::errorOf([&] { equation("variationalRegularisation: 0.1\n"); });
     EXPECT_NE(unused.find("variationalRegularisation"), std::string::npos) << unused;
 }
