@@ -32,21 +32,34 @@ void analyse(const mps::CaseOptions& options, const std::string& timeDir, double
     const auto dict = [&](const std::string& name) {
         return Dictionary::fromFile(caseDir / name, name);
     };
-    const auto schemes = MpsSchemes<Dim>::read(dict("system/mpsSchemes.yaml"));
-    const auto transport =
-        TransportProperties<Dim>::read(dict("constant/transportProperties.yaml"));
+    // Read as mpsFoam reads them, misspelt keys included.
+    const auto schemesDict = dict("system/mpsSchemes.yaml");
+    const auto schemes = MpsSchemes<Dim>::read(schemesDict);
+    const auto transportDict = dict("constant/transportProperties.yaml");
+    const auto transport = TransportProperties<Dim>::read(transportDict);
     const auto lapReference =
         referenceDensity<Dim>(*schemes.kernel, schemes.reLaplacian(), schemes.particleSpacing);
     const MomentumTransportContext<Dim> context{schemes, transport, lapReference};
-    auto closure =
-        MomentumTransportModel<Dim>::New(dict("constant/momentumTransport.yaml"), context);
+    const auto closureDict = dict("constant/momentumTransport.yaml");
+    auto closure = MomentumTransportModel<Dim>::New(closureDict, context);
     const auto solution = dict("system/mpsSolution.yaml");
     PressureEquation<Dim> pressure(solution.subDict("pressure"), schemes, transport,
                                    *schemes.freeSurface);
+    for (const auto* d : {&schemesDict, &transportDict, &closureDict, &solution}) {
+        d->checkUnknownKeys();
+    }
     ProjectionStep<Dim> step(schemes, transport, *closure, pressure);
 
     double time = 0;
     const auto base = readVtu<Dim>(caseDir / timeDir / "particles.vtu", &time);
+    // Each perturbed step starts from the same snapshot at the same time: moving bodies would
+    // not move on between the steps of --grow, so they are not supported.
+    if (std::any_of(base.kinds().begin(), base.kinds().end(),
+                    [](ParticleKind k) { return k == ParticleKind::movingBody; })) {
+        throw Error(fmt::format("{}/particles.vtu: moving bodies are not supported by "
+                                "mpsStepSpectrum (fixed walls only)",
+                                timeDir));
+    }
     std::vector<std::size_t> fluid;
     for (std::size_t i = 0; i < base.size(); ++i) {
         if (base.kinds()[i] == ParticleKind::fluid) {
