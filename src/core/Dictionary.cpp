@@ -319,6 +319,16 @@ void Dictionary::fail(const std::string& key, const std::string& message) const 
     throw Error(fmt::format("{}: key '{}': {}{}", location(key), childPath(key), message, hint));
 }
 
+void Dictionary::failItem(const std::string& key, std::size_t index,
+                          const std::string& message) const {
+    const YAML::Node value = child(key);
+    if (!value.IsSequence() || index >= value.size()) {
+        fail(key, message);
+    }
+    throw Error(fmt::format("{}: key '{}[{}]': {}", markText(fileName(), value[index].Mark()),
+                            childPath(key), index, message));
+}
+
 void Dictionary::failPair(const std::string& key, const std::string& otherKey,
                           const std::string& message) const {
     if (found(otherKey)) {
@@ -369,10 +379,16 @@ YAML::Node Dictionary::required(const std::string& key) const {
     if (!value.IsDefined()) {
         std::string message =
             fmt::format("{}: missing required key '{}'", location(), childPath(key));
-        // A missing key is most often a misspelt one: point at the closest key present.
+        // A missing key is most often a misspelt one: point at the closest key present, or at
+        // one that begins with it or is its beginning (kernelTypo, kern: too far to edit)
+        const auto related = [&](const std::string& present) {
+            const bool prefix = std::min(present.size(), key.size()) >= 3 &&
+                                (present.starts_with(key) || key.starts_with(present));
+            return prefix || editDistance(present, key) <= 2;
+        };
         for (const auto& kv : *node_) {
             const std::string present = kv.first.Scalar();
-            if (editDistance(present, key) <= 2) {
+            if (related(present)) {
                 message += fmt::format("\n  found '{}' at {}: misspelt?", present,
                                        markText(fileName(), kv.first.Mark()));
             }

@@ -118,6 +118,9 @@ public:
     //- Throw an Error located at a key (or at this dictionary when key is empty), with the key
     // path.
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+    //- The same, located at item `index` of the list at key (named "key[index]").
+    [[noreturn]] void failItem(const std::string& key, std::size_t index,
+                               const std::string& message) const;
     //- The same for a value that contradicts another key's (endTime not after startTime, a tank's
     //  max not above its min): either may be the wrong one, so the message also names the other
     //  key and where it is.

@@ -9,6 +9,8 @@
 #include "io/AtomicFile.hpp"
 #include "io/TimeName.hpp"
 #include "studies/CaseEdit.hpp"
+#include "studies/Shell.hpp"
+#include "studies/SweptValues.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -41,22 +43,6 @@ double now() {
         .count();
 }
 
-// 'text' for /bin/sh, whatever it holds.
-std::string shellQuoted(const std::string& text) {
-    std::string out = "'";
-    for (const char c : text) {
-        out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    }
-    return out + "'";
-}
-
-std::string firstWord(const std::string& command) {
-    std::istringstream in(command);
-    std::string word;
-    in >> word;
-    return word;
-}
-
 // Start `sh -c script` in its own process group (so a signal can reach the whole command).
 pid_t spawnShell(const std::string& script) {
     posix_spawnattr_t attr;
@@ -74,24 +60,6 @@ pid_t spawnShell(const std::string& script) {
         throw Error(fmt::format("cannot start /bin/sh: {}", std::strerror(rc)));
     }
     return pid;
-}
-
-// Output of a command run in `dir` (stdout and stderr), and its exit code.
-std::string capture(const fs::path& dir, const std::string& command, int& exitCode) {
-    const std::string script = "cd " + shellQuoted(dir.string()) + " && " + command + " 2>&1";
-    FILE* pipe = popen(script.c_str(), "r");
-    if (pipe == nullptr) {
-        exitCode = -1;
-        return "";
-    }
-    std::string out;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) {
-        out.append(buffer, n);
-    }
-    const int status = pclose(pipe);
-    exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
 }
 
 // A CSV field: quoted (RFC 4180) when it holds a comma, a quote or a line break.
@@ -135,12 +103,18 @@ Study::Study(const CaseOptions& caseOptions, const StudyOptions& options)
     if (options.parallel > 0) {
         dict_.parallel = options.parallel;
     }
+    // A key of the dictionary (not one of -set) is located at its line.
+    const auto inDictionary = [&](const std::string& key) {
+        const bool set =
+            std::any_of(options.sets.begin(), options.sets.end(),
+                        [&](const std::string& s) { return s.starts_with(key + "="); });
+        return !set && dict.found("parameters") && dict.subDict("parameters").found(key);
+    };
     for (const auto& parameter : dict_.parameters) {
         try {
             checkCaseKey(caseDir_, parameter.key);
         } catch (const Error& e) {
-            // A key of the dictionary (not one of -set) is located at its line.
-            if (dict.found("parameters") && dict.subDict("parameters").found(parameter.key)) {
+            if (inDictionary(parameter.key)) {
                 dict.subDict("parameters").fail(parameter.key, e.what());
             }
             throw;
@@ -153,6 +127,23 @@ Study::Study(const CaseOptions& caseOptions, const StudyOptions& options)
                                     applications_.string()));
         }
     }
+    const double checkStart = now();
+    if (const auto refused = findRefusedValue(caseDir_, applications_, dict_)) {
+        const auto& parameter = dict_.parameters[refused->parameter];
+        const std::string message =
+            fmt::format("value {}: {}", parameter.values[refused->value], refused->message);
+        if (inDictionary(parameter.key)) {
+            dict.subDict("parameters").failItem(parameter.key, refused->value, message);
+        }
+        throw Error(fmt::format("-set {}: {}", parameter.key, message));
+    }
+    std::size_t values = 0;
+    for (const auto& parameter : dict_.parameters) {
+        values += parameter.values.size();
+    }
+    Log::info("each of the {} swept values checked on a copy of the case by the study's "
+              "applications in {:.1f} s",
+              values, now() - checkStart);
     runs_ = expandSweep(dict_.parameters);
     outputDir_ = caseDir_ / "study" / dict_.name;
     invocation_ = "mpsStudy -case " + caseDir_.string();
