@@ -98,9 +98,11 @@ foreach(kind Misspelt Missing)
     endforeach()
 endforeach()
 
-# The study dictionaries (mpsStudy --dict): wrong types and out-of-range numbers. (Misspelt and
-# missing keys are not swept there yet: metric names are the user's and are refused at `pareto`,
-# and the deletion of a key inside a one-line map with a quoted pattern breaks the YAML.)
+# The study dictionaries (mpsStudy --dict): wrong types, out-of-range numbers (the swept values
+# too: mpsStudy checks each on a copy of the case), misspelt and missing keys. The last three
+# cost about 15 minutes of one core (every accepted change checks each swept value with the
+# generator and the solver): labelled studySweep, run by .ci/run after ./Alltest, which leaves
+# them out (ctest -L studySweep in build/release runs them).
 foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup)
     file(GLOB studies RELATIVE ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
          ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/system/study*.yaml)
@@ -110,12 +112,14 @@ foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup)
         add_test(NAME everyKey.${tutorial}.${name}
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKey $<TARGET_FILE:mpsStudy> ${case}
                     ${study})
-        foreach(kind Range)
+        foreach(kind Range Misspelt Missing)
             set(expected ${CMAKE_CURRENT_SOURCE_DIR}/everyKey${kind}/${tutorial}/${name}.expected)
             if(EXISTS ${expected})
                 add_test(NAME everyKey${kind}.${tutorial}.${name}
                     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKey${kind}
                             $<TARGET_FILE:mpsStudy> ${case} ${study} ${expected})
+                set_tests_properties(everyKey${kind}.${tutorial}.${name}
+                                     PROPERTIES LABELS studySweep)
             endif()
         endforeach()
     endforeach()

@@ -7,7 +7,8 @@
 # flow maps and flow lists written on one line ({criterion: numberDensity, beta: 0.97}, [0.0, 0.0])
 # by their brackets. A list item's component index [k] is the last part of PATH. Used by
 # checkEveryKeyRange; a number inside a string or a flow collection spread over several lines is
-# not listed (the tutorials' dictionaries have neither).
+# not listed (the tutorials' dictionaries have neither). Quoted scalars are read to their closing
+# quote (a study's pattern holds commas and brackets).
 # Keys: one line per key, block keys and keys of one-line flow maps alike:
 #   LINE<TAB>COLUMN<TAB>KEYLENGTH<TAB>KIND<TAB>SPAN<TAB>ENDLINE<TAB>PATH
 # KIND "block": the key starts a line (or follows its "- "), and the key with its value are the
@@ -97,8 +98,16 @@ function flow(text, pos, base,    n, c, ctxType, ctxKey, ctxIndex, keyStart, top
             ++p
             continue
         }
-        # a plain scalar: up to , ] } or ": "
+        # a quoted scalar: to its closing quote ('' inside single quotes, \" inside double)
         start = p
+        if (c == "'" || c == "\"") {
+            for (++p; p <= n; ++p) {
+                if (c == "'" && substr(text, p, 2) == "''") { ++p; continue }
+                if (c == "\"" && substr(text, p, 1) == "\\") { ++p; continue }
+                if (substr(text, p, 1) == c) { ++p; break }
+            }
+        }
+        # a plain scalar (or what follows the quotes): up to , ] } or ": "
         while (p <= n) {
             c = substr(text, p, 1)
             if (c == "," || c == "]" || c == "}") break
@@ -154,7 +163,14 @@ END {
         col += 2 + RLENGTH
         rest = substr(rest, RLENGTH + 1)
     }
-    if (!match(rest, /^[A-Za-z_][A-Za-z0-9_]*:( |$)/)) {
+    # keys may hold dots: a study's parameters name a case key (mpsSchemes.kernel)
+    if (!match(rest, /^[A-Za-z_][A-Za-z0-9_.]*:( |$)/)) {
+        # a flow collection as a list item ("- {model: constant}")
+        first = substr(rest, 1, 1)
+        if (depth > 0 && column[depth] == col - 2 && (first == "{" || first == "[")) {
+            flow(line, col, joinPath(depth))
+            next
+        }
         # a scalar list item ("- 0.5")
         if (depth > 0 && column[depth] == col - 2) {
             value = rest

@@ -210,6 +210,15 @@ TEST(Dictionary, MissingFileAndMissingKey) {
     auto d = Dictionary::fromString("a: 1\n", "f.yaml");
     const auto missing = errorOf([&] { d.get<double>("b"); });
     EXPECT_NE(missing.find("missing required key 'b'"), std::string::npos) << missing;
+    // a misspelling too far to edit, but beginning with the key or its beginning, is pointed at
+    auto typo = Dictionary::fromString("a: 1\nkernelTypo: KF1\nspac: 2\n", "f.yaml");
+    const auto appended = errorOf([&] { typo.get<std::string>("kernel"); });
+    EXPECT_NE(appended.find("found 'kernelTypo' at f.yaml:2:1: misspelt?"), std::string::npos)
+        << appended;
+    const auto truncated = errorOf([&] { typo.get<double>("spacing"); });
+    EXPECT_NE(truncated.find("found 'spac' at f.yaml:3:1: misspelt?"), std::string::npos)
+        << truncated;
+    EXPECT_EQ(truncated.find("'a'"), std::string::npos) << truncated;
 }
 
 TEST(Dictionary, ModelCoefficientsInBothForms) {
