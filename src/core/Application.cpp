@@ -36,7 +36,7 @@ Application::Application(std::string name, std::string description)
                    "Read and check every dictionary, print the resolved settings, write nothing");
     cli_->add_option("--threads", threads_,
                      "Threads of the parallel loops (default: OMP_NUM_THREADS, else every core)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1, 1024)); // not PositiveNumber: its message prints DBL_MAX
     cli_->set_help_flag("-h,--help", "Print this help and exit");
     cli_->footer("Long options also take one dash, as in OpenFOAM: -case DIR, -dry-run, -help.");
 }
@@ -57,7 +57,9 @@ int Application::run(int argc, char** argv, const std::function<void(const CaseO
     try {
         cli_->parse(args);
     } catch (const CLI::ParseError& e) {
-        return cli_->exit(e);
+        // -help is a success; any bad argument is bad input, exit code 1 (CLI11's own codes,
+        // 105 and so on, would mean nothing to a script that checks for 1)
+        return cli_->exit(e) == 0 ? 0 : 1;
     }
     try {
         const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());

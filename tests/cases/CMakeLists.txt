@@ -26,6 +26,9 @@ endfunction()
 mps_bad_input_tests(badInput mpsGenerateParticles)
 mps_bad_input_tests(badInputSolver mpsFoam GENERATOR mpsGenerateParticles)
 mps_bad_input_tests(badInputPostProcess mpsPostProcess GENERATOR mpsGenerateParticles)
+mps_bad_input_tests(badInputSpectrum mpsStepSpectrum GENERATOR mpsGenerateParticles)
+mps_bad_input_tests(badInputSpectrumBodies mpsStepSpectrum GENERATOR mpsGenerateParticles
+                    TUTORIAL scottRussellWaveGenerator)
 mps_bad_input_tests(badInputBodies mpsGenerateParticles TUTORIAL scottRussellWaveGenerator)
 mps_bad_input_tests(badInputMotion mpsFoam GENERATOR mpsGenerateParticles
                     TUTORIAL scottRussellWaveGenerator)

@@ -161,11 +161,16 @@ int main(int argc, char** argv) {
     int growSteps = 0;
     auto& cli = app.cli();
     cli.add_option("--time", timeDir, "time directory to linearise about")->default_val("0");
-    cli.add_option("--deltaT", dt, "time step")->default_val(1e-3);
+    cli.add_option("--deltaT", dt, "time step")->default_val(1e-3)->check(CLI::Range(1e-12, 1.0));
+    // a central difference: a step of zero divides by zero, one of l0 or more is no derivative
     cli.add_option("--step", relativeStep, "finite-difference step in units of l0")
-        ->default_val(1e-6);
-    cli.add_option("--modes", modes, "eigenvalues to print")->default_val(12);
-    cli.add_option("--grow", growSteps, "instead: follow two nearby states this many steps");
+        ->default_val(1e-6)
+        ->check(CLI::Range(1e-12, 0.1));
+    cli.add_option("--modes", modes, "eigenvalues to print")
+        ->default_val(12)
+        ->check(CLI::Range(1, 100000));
+    cli.add_option("--grow", growSteps, "instead: follow two nearby states this many steps")
+        ->check(CLI::Range(1, 100000000));
     return app.run(argc, argv, [&](const mps::CaseOptions& options) {
         analyse<2>(options, timeDir, dt, relativeStep, modes, growSteps);
     });
