@@ -15,7 +15,14 @@
 // Each run is repeated for every thread count of --threads (the same particles each time: the
 // parallel loops are deterministic); the linear solvers run on one thread.
 //
-// Usage: stepStages [--divisions "20 40 80"] [--endTime 0.1] [--threads "1 2"] [--keep]
+// Peak memory: the resident set's high-water mark (VmHWM, reset through /proc/self/clear_refs
+// before each run) above the resident set at the run's start, per particle: what the run
+// allocated (particles, lists, matrix, solver), not the program and its libraries.
+//
+// Usage: stepStages [--divisions "20 40 80"] [--endTime 0.1] [--threads "1 2"]
+//                   [--solver "{type: PCG, preconditioner: AMG}"] [--skipSolvers] [--keep]
+// (--solver replaces the tutorial's pressure.solver for the runs; --skipSolvers leaves out the
+// table of linear solvers on the snapshot, whose jacobi takes minutes at 1e5 unknowns.)
 // Prints a Markdown section (bench/run puts it into docs/performance.md).
 
 #include "BenchCase.hpp"
@@ -56,7 +63,25 @@ struct StageRow {
     std::size_t fluid = 0;
     int steps = 0;
     mps::StageTimes perStep; // seconds per step
+    double peakBytes = 0.0;  // resident-set growth during the run
 };
+
+// A line "Key:   123 kB" of /proc/self/status, in bytes (0 when absent).
+double statusBytes(const std::string& key) {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+        if (line.starts_with(key + ":")) {
+            return 1024.0 * std::atof(line.c_str() + key.size() + 1);
+        }
+    }
+    return 0.0;
+}
+
+// The high-water mark starts again from the current resident set (Linux 4.0 and later).
+void resetPeakMemory() {
+    std::ofstream("/proc/self/clear_refs") << "5";
+}
 
 struct SolverRow {
     int divisions = 0;
@@ -71,8 +96,11 @@ struct SolverRow {
 StageRow runCase(const fs::path& dir, int divisions) {
     mps::Log::setQuiet(true);
     mps::generateCase({dir, false});
+    resetPeakMemory();
+    const double startBytes = statusBytes("VmRSS");
     mps::Simulation<2> simulation({dir, false});
     const int code = simulation.run();
+    const double peakBytes = statusBytes("VmHWM") - startBytes;
     mps::Log::setQuiet(false);
     if (code != 0) {
         throw mps::Error(fmt::format("stepStages: the L/{} run failed (exit code {}); see {}",
@@ -85,7 +113,21 @@ StageRow runCase(const fs::path& dir, int divisions) {
     const double s = row.steps > 0 ? 1.0 / row.steps : 0.0;
     row.perStep = {t.search * s,        t.explicitStep * s, t.pressureAssembly * s,
                    t.pressureSolve * s, t.correction * s,   t.other * s};
+    row.peakBytes = peakBytes;
     return row;
+}
+
+// The case's mpsSolution text with pressure.solver replaced by a flow map.
+std::string withSolver(const std::string& solution, const std::string& solverMap) {
+    const std::regex solverBlock("\\n  solver:[^]*?(\\n  [a-zA-Z]|$)");
+    std::smatch m;
+    if (!std::regex_search(solution, m, solverBlock)) {
+        throw mps::Error("stepStages: no 'solver:' block under 'pressure:' in mpsSolution");
+    }
+    std::string text = solution;
+    const std::string tail = m[1].str();
+    text.replace(m.position(0), m.length(0), "\n  solver: " + solverMap + tail);
+    return text;
 }
 
 // The next time step recorded with the written time (uniform/time.yaml, key deltaT).
@@ -115,18 +157,11 @@ std::vector<SolverRow> solveSnapshot(const fs::path& dir, int divisions, double 
 
     // The tutorial's pressure settings with the solver swapped: the rest of the file as is.
     const std::string solution = mps::bench::readText(dir / "system/mpsSolution.yaml");
-    const std::regex solverBlock("\\n  solver:[^]*?(\\n  [a-zA-Z]|$)");
 
     std::vector<SolverRow> rows;
     for (const auto& [label, solverMap] : solvers) {
-        std::string text = solution;
-        std::smatch m;
-        if (!std::regex_search(text, m, solverBlock)) {
-            throw mps::Error("stepStages: no 'solver:' block under 'pressure:' in mpsSolution");
-        }
-        const std::string tail = m[1].str();
-        text.replace(m.position(0), m.length(0), "\n  solver: " + solverMap + tail);
-        const auto dict = mps::Dictionary::fromString(text, "mpsSolution (bench)");
+        const auto dict =
+            mps::Dictionary::fromString(withSolver(solution, solverMap), "mpsSolution (bench)");
         mps::PressureEquation<2> equation(dict.subDict("pressure"), schemes, transport,
                                           *schemes.freeSurface);
         SolverRow row;
@@ -163,6 +198,8 @@ int main(int argc, char** argv) {
     std::vector<int> divisions{20, 40, 80};
     std::vector<int> threadCounts{1, 2};
     double endTime = 0.1;
+    std::string solver;
+    bool skipSolvers = false;
     bool keep = false;
     for (int k = 1; k < argc; ++k) {
         const std::string arg = argv[k];
@@ -172,11 +209,15 @@ int main(int argc, char** argv) {
             endTime = std::atof(argv[++k]);
         } else if (arg == "--threads" && k + 1 < argc) {
             threadCounts = mps::bench::integers(argv[++k]);
+        } else if (arg == "--solver" && k + 1 < argc) {
+            solver = argv[++k];
+        } else if (arg == "--skipSolvers") {
+            skipSolvers = true;
         } else if (arg == "--keep") {
             keep = true;
         } else {
             std::cerr << "usage: stepStages [--divisions \"20 40 80\"] [--endTime 0.1] "
-                         "[--threads \"1 2\"] [--keep]\n";
+                         "[--threads \"1 2\"] [--solver MAP] [--skipSolvers] [--keep]\n";
             return 1;
         }
     }
@@ -193,6 +234,10 @@ int main(int argc, char** argv) {
                     fs::remove_all(dir);
                 }
                 dir = mps::bench::makeDamBreakCase(tutorial, n, endTime, "StepStages");
+                if (!solver.empty()) {
+                    const fs::path file = dir / "system/mpsSolution.yaml";
+                    mps::bench::writeText(file, withSolver(mps::bench::readText(file), solver));
+                }
                 mps::setThreadCount(threads);
                 StageRow row = runCase(dir, n);
                 row.threads = threads;
@@ -204,9 +249,12 @@ int main(int argc, char** argv) {
                 stages.push_back(row);
             }
             mps::setThreadCount(1);
-            std::cerr << fmt::format("stepStages: L/{}: linear solvers at t = {} s\n", n, endTime);
-            for (auto& s : solveSnapshot(dir, n, endTime)) {
-                solves.push_back(s);
+            if (!skipSolvers) {
+                std::cerr << fmt::format("stepStages: L/{}: linear solvers at t = {} s\n", n,
+                                         endTime);
+                for (auto& s : solveSnapshot(dir, n, endTime)) {
+                    solves.push_back(s);
+                }
             }
             if (!keep) {
                 fs::remove_all(dir);
@@ -214,13 +262,16 @@ int main(int argc, char** argv) {
         }
 
         std::cout << fmt::format(
-            "Dam break (tutorials/damBreak settings), 0 to {} s; speed-up = ms/step on one "
-            "thread over ms/step on this many.\n\n",
-            endTime);
+            "Dam break (tutorials/damBreak settings{}), 0 to {} s; speed-up = ms/step on one "
+            "thread over ms/step on this many; fluid particle-steps per second = fluid "
+            "particles / s per step (the peers' measure); peak memory = growth of the resident "
+            "set during the run per particle (all kinds).\n\n",
+            solver.empty() ? std::string() : ", pressure.solver " + solver, endTime);
         std::cout
-            << "| spacing | particles (fluid) | threads | steps | ms/step | speed-up | search | "
-               "explicit | PPE assembly | PPE solve | correction | other |\n";
-        std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+            << "| spacing | particles (fluid) | threads | steps | ms/step | speed-up | fluid "
+               "particle-steps/s | peak memory [B/particle] | search | explicit | PPE assembly "
+               "| PPE solve | correction | other |\n";
+        std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const auto& r : stages) {
             double oneThread = std::numeric_limits<double>::quiet_NaN();
             for (const auto& q : stages) {
@@ -233,11 +284,17 @@ int main(int argc, char** argv) {
             const auto cell = [total](double part) {
                 return fmt::format("{:.3g} ({:.0f}%)", 1e3 * part, 100.0 * part / total);
             };
-            std::cout << fmt::format(
-                "| L/{} | {} ({}) | {} | {} | {:.3g} | {:.2f} | {} | {} | {} | {} | {} | {} |\n",
-                r.divisions, r.particles, r.fluid, r.threads, r.steps, 1e3 * total,
-                oneThread / total, cell(t.search), cell(t.explicitStep), cell(t.pressureAssembly),
-                cell(t.pressureSolve), cell(t.correction), cell(t.other));
+            std::cout << fmt::format("| L/{} | {} ({}) | {} | {} | {:.3g} | {:.2f} | {:.3g} | "
+                                     "{:.0f} | {} | {} | {} | {} | {} | {} |\n",
+                                     r.divisions, r.particles, r.fluid, r.threads, r.steps,
+                                     1e3 * total, oneThread / total,
+                                     static_cast<double>(r.fluid) / total,
+                                     r.peakBytes / static_cast<double>(r.particles), cell(t.search),
+                                     cell(t.explicitStep), cell(t.pressureAssembly),
+                                     cell(t.pressureSolve), cell(t.correction), cell(t.other));
+        }
+        if (solves.empty()) {
+            return 0;
         }
         std::cout << fmt::format("\nOne pressure equation at t = {} s (the run's own matrix and "
                                  "source; p = 0 start; tolerance 1e-8 on ||b - Ax||/||b||; best "
