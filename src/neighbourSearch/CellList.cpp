@@ -36,8 +36,10 @@ std::string formatPoint(const Vector<Dim>& p) {
 } // namespace
 
 template <int Dim>
-CellList<Dim>::CellList(double minCellSize, double maxCellsPerParticle)
-    : maxCellsPerParticle_(maxCellsPerParticle), cellSize_(minCellSize * (1.0 + sizeMargin)) {
+CellList<Dim>::CellList(double minCellSize, double maxCellsPerParticle,
+                        const Periodicity& periodicity)
+    : maxCellsPerParticle_(maxCellsPerParticle), cellSize_(minCellSize * (1.0 + sizeMargin)),
+      periodicity_(periodicity) {
     if (!(std::isfinite(minCellSize) && minCellSize > 0.0)) {
         throw Error(fmt::format("neighbour search: the cell size must be positive and finite, "
                                 "got {}",
@@ -47,6 +49,27 @@ CellList<Dim>::CellList(double minCellSize, double maxCellsPerParticle)
         throw Error(fmt::format("neighbour search: maxCellsPerParticle must be positive and "
                                 "finite, got {}",
                                 maxCellsPerParticle));
+    }
+    for (int d = Dim; d < Periodicity::maxDim; ++d) {
+        if (periodicity_.along(d)) {
+            throw Error(
+                fmt::format("neighbour search: axis {} is periodic in a {}D search", d, Dim));
+        }
+    }
+    for (int d = 0; d < Dim; ++d) {
+        const auto k = static_cast<std::size_t>(d);
+        cellWidth_[k] = cellSize_;
+        if (periodicity_.along(d)) {
+            // As many whole cells of at least cellSize_ as the period holds, widened to fill it.
+            const double cells = std::floor(periodicity_.length[k] / cellSize_);
+            if (!(cells <= static_cast<double>(maxCellsPerAxis))) {
+                throw Error(fmt::format("neighbour search: the period {} along axis {} is more "
+                                        "than 2^30 cells of size {}",
+                                        periodicity_.length[k], d, cellSize_));
+            }
+            periodicCells_[k] = static_cast<std::int32_t>(std::max(cells, 1.0));
+            cellWidth_[k] = periodicity_.length[k] / periodicCells_[k];
+        }
     }
 }
 
@@ -76,6 +99,12 @@ void CellList<Dim>::checkAndBound(std::span<const Vector<Dim>> x) {
     }
     origin_ = lo;
     for (int d = 0; d < Dim; ++d) {
+        const auto k = static_cast<std::size_t>(d);
+        if (periodicity_.along(d)) {
+            origin_[d] = periodicity_.lower[k]; // the grid is the period, whatever the spread
+            axisCells_[d] = periodicCells_[k];
+            continue;
+        }
         const double cells = std::floor((hi[d] - lo[d]) / cellSize_) + 1.0;
         if (!(cells <= static_cast<double>(maxCellsPerAxis))) {
             throw Error(fmt::format(
@@ -121,9 +150,16 @@ void CellList<Dim>::bin(std::span<const Vector<Dim>> x) {
     // Independent per point (parallelisable).
     for (std::size_t i = 0; i < n; ++i) {
         for (int d = 0; d < Dim; ++d) {
-            const auto c =
-                static_cast<std::int32_t>(std::floor((x[i][d] - origin_[d]) / cellSize_));
-            coords_[i][d] = std::clamp(c, std::int32_t{0}, axisCells_[d] - 1);
+            const double cell = std::floor((x[i][d] - origin_[d]) / cellWidth_[d]);
+            if (periodicity_.along(d)) {
+                // The image inside the period: cells wrap (a point exactly at the period's end,
+                // or rounded onto it, is in cell 0).
+                const double nd = axisCells_[d];
+                coords_[i][d] = static_cast<std::int32_t>(cell - nd * std::floor(cell / nd));
+            } else {
+                coords_[i][d] =
+                    std::clamp(static_cast<std::int32_t>(cell), std::int32_t{0}, axisCells_[d] - 1);
+            }
         }
     }
 
@@ -198,46 +234,102 @@ void CellList<Dim>::sortSparse() {
 }
 
 template <int Dim>
+int CellList<Dim>::adjacentCells(int d, std::int32_t c, std::array<std::int32_t, 3>& out) const {
+    const std::int32_t n = axisCells_[d];
+    int count = 0;
+    if (!periodicity_.along(d)) {
+        for (std::int32_t cd = c - 1; cd <= c + 1; ++cd) {
+            if (cd >= 0 && cd < n) {
+                out[static_cast<std::size_t>(count++)] = cd;
+            }
+        }
+        return count;
+    }
+    if (n < 3) { // c-1 and c+1 are the same cell, or c itself: each cell once
+        for (std::int32_t cd = 0; cd < n; ++cd) {
+            out[static_cast<std::size_t>(count++)] = cd;
+        }
+        return count;
+    }
+    out = {(c + n - 1) % n, c, (c + 1) % n};
+    return 3;
+}
+
+template <int Dim>
+int CellList<Dim>::axis0Spans(std::int32_t c,
+                              std::array<std::array<std::int32_t, 2>, 2>& out) const {
+    const std::int32_t n = axisCells_[0];
+    if (!periodicity_.along(0)) {
+        out[0] = {std::max(c - 1, 0), std::min(c + 1, n - 1)};
+        return 1;
+    }
+    if (n <= 3) {
+        out[0] = {0, n - 1};
+        return 1;
+    }
+    if (c == 0) {
+        out[0] = {0, 1};
+        out[1] = {n - 1, n - 1};
+        return 2;
+    }
+    if (c == n - 1) {
+        out[0] = {0, 0};
+        out[1] = {n - 2, n - 1};
+        return 2;
+    }
+    out[0] = {c - 1, c + 1};
+    return 1;
+}
+
+template <int Dim>
 int CellList<Dim>::neighbourRanges(std::size_t i, Ranges& out) const {
     const Coord& c = coords_[i];
+    std::array<std::array<std::int32_t, 3>, Dim> around{};
+    std::array<int, Dim> aroundCount{};
+    int rows = 1;
+    for (int d = 1; d < Dim; ++d) {
+        aroundCount[d] = adjacentCells(d, c[d], around[d]);
+        rows *= aroundCount[d];
+    }
+    std::array<std::array<std::int32_t, 2>, 2> spans{};
+    const int spanCount = axis0Spans(c[0], spans);
     int count = 0;
-    // Rows of three cells along axis 0, visited with the last axis slowest so that the runs come
-    // out in increasing slot order.
-    constexpr int rows = maxRanges;
+    // Rows of cells along axis 0, visited with the last axis slowest so that, without periodic
+    // axes, the runs come out in increasing slot order.
     for (int row = 0; row < rows; ++row) {
         Coord first = c;
-        Coord last = c;
-        bool inside = true;
         int code = row;
         for (int d = 1; d < Dim; ++d) {
-            const int offset = code % 3 - 1;
-            code /= 3;
-            const std::int32_t cd = c[d] + offset;
-            inside = inside && cd >= 0 && cd < axisCells_[d];
-            first[d] = cd;
-            last[d] = cd;
+            first[d] = around[d][static_cast<std::size_t>(code % aroundCount[d])];
+            code /= aroundCount[d];
         }
-        if (!inside) {
-            continue;
+        for (int s = 0; s < spanCount; ++s) {
+            Coord last = first;
+            first[0] = spans[static_cast<std::size_t>(s)][0];
+            last[0] = spans[static_cast<std::size_t>(s)][1];
+            Range r;
+            if (dense_) {
+                r.begin = static_cast<std::size_t>(cellStart_[flatIndex(first)]);
+                r.end = static_cast<std::size_t>(cellStart_[flatIndex(last) + 1]);
+            } else {
+                const auto lo = std::lower_bound(sparseCells_.begin(), sparseCells_.end(), first,
+                                                 cellLess<Dim>);
+                const auto hi = std::upper_bound(lo, sparseCells_.end(), last, cellLess<Dim>);
+                r.begin = static_cast<std::size_t>(
+                    cellStart_[static_cast<std::size_t>(lo - sparseCells_.begin())]);
+                r.end = static_cast<std::size_t>(
+                    cellStart_[static_cast<std::size_t>(hi - sparseCells_.begin())]);
+            }
+            if (r.begin < r.end) {
+                out[static_cast<std::size_t>(count++)] = r;
+            }
         }
-        first[0] = std::max(c[0] - 1, 0);
-        last[0] = std::min(c[0] + 1, axisCells_[0] - 1);
-        Range r;
-        if (dense_) {
-            r.begin = static_cast<std::size_t>(cellStart_[flatIndex(first)]);
-            r.end = static_cast<std::size_t>(cellStart_[flatIndex(last) + 1]);
-        } else {
-            const auto lo =
-                std::lower_bound(sparseCells_.begin(), sparseCells_.end(), first, cellLess<Dim>);
-            const auto hi = std::upper_bound(lo, sparseCells_.end(), last, cellLess<Dim>);
-            r.begin = static_cast<std::size_t>(
-                cellStart_[static_cast<std::size_t>(lo - sparseCells_.begin())]);
-            r.end = static_cast<std::size_t>(
-                cellStart_[static_cast<std::size_t>(hi - sparseCells_.begin())]);
-        }
-        if (r.begin < r.end) {
-            out[static_cast<std::size_t>(count++)] = r;
-        }
+    }
+    if (periodicity_.any()) {
+        // Wrapped rows and runs come out of order; the runs are disjoint, so sorting them by
+        // their start gives increasing slots again (and sorted neighbour rows, the common path).
+        std::sort(out.begin(), out.begin() + count,
+                  [](const Range& a, const Range& b) { return a.begin < b.begin; });
     }
     return count;
 }

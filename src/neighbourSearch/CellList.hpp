@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Types.hpp"
+#include "neighbourSearch/Periodicity.hpp"
 
 #include <array>
 #include <cstddef>
@@ -29,6 +30,12 @@ namespace mps {
 //  despite the rounding of (x - min)/size, as long as an axis has at most maxCellsPerAxis cells
 //  (relative error 2 eps * 2^30 = 4.7e-7 < sizeMargin). Wider spreads throw mps::Error, as do
 //  non-finite positions.
+//
+//  Along a periodic axis (Periodicity) the grid is the period [lower, lower + length) cut into
+//  n = floor(length / size) equal cells (each at least the requested size), and cells wrap: the
+//  neighbours of cell n-1 include cell 0. A point outside the period is binned with its image
+//  inside it. Each row of three cells along axis 0 is then one run of sorted slots, or two when
+//  it wraps; with fewer than three cells along a periodic axis each cell is visited once.
 template <int Dim>
 class CellList {
     static_assert(Dim == 2 || Dim == 3, "CellList is instantiated for 2D and 3D");
@@ -41,15 +48,17 @@ public:
         std::size_t begin = 0;
         std::size_t end = 0;
     };
-    static constexpr int maxRanges = Dim == 2 ? 3 : 9; // 3^(Dim-1) rows of 3 cells
+    // 3^(Dim-1) rows of 3 cells, each one run or, wrapping around a periodic axis 0, two.
+    static constexpr int maxRanges = Dim == 2 ? 6 : 18;
     using Ranges = std::array<Range, maxRanges>;
 
     static constexpr double sizeMargin = 1e-6;
     static constexpr std::int64_t maxCellsPerAxis = std::int64_t{1} << 30;
     static constexpr double minDenseCells = 65536.0; // 256 kB of offsets: never worth avoiding
 
-    //- Cells are at least minCellSize wide (> 0, finite).
-    explicit CellList(double minCellSize, double maxCellsPerParticle = 8.0);
+    //- Cells are at least minCellSize wide (> 0, finite); periodic axes wrap.
+    explicit CellList(double minCellSize, double maxCellsPerParticle = 8.0,
+                      const Periodicity& periodicity = Periodicity::none());
 
     //- Bin and sort the points x (replaces the previous binning; buffers keep their capacity).
     void bin(std::span<const Vector<Dim>> x);
@@ -61,7 +70,11 @@ public:
     const Coord& axisCells() const { return axisCells_; }
     //- Stored cells: every cell of the grid when dense, occupied ones when sparse.
     std::size_t storedCells() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
-    //- Lower corner of the grid (the bounding box minimum).
+    //- Cell width along axis d: cellSize(), or the period over its cells along a periodic axis.
+    double cellWidth(int d) const { return cellWidth_[static_cast<std::size_t>(d)]; }
+    const Periodicity& periodicity() const { return periodicity_; }
+    //- Lower corner of the grid (the bounding box minimum; the period's start along a periodic
+    //  axis).
     const Vector<Dim>& origin() const { return origin_; }
 
     //- order()[slot] = point index, sorted by cell (the permutation for ParticleSet::reorder).
@@ -73,8 +86,8 @@ public:
     //- Integer cell coordinates of point i.
     const Coord& cellOf(std::size_t i) const { return coords_[i]; }
 
-    //- Runs of sorted slots covering the 3^Dim cells around point i, in increasing slot order;
-    //  returns how many of out[] were filled (empty runs are dropped).
+    //- Runs of sorted slots covering the 3^Dim cells around point i (each cell once), in
+    //  increasing slot order; returns how many of out[] were filled (empty runs are dropped).
     int neighbourRanges(std::size_t i, Ranges& out) const;
 
 private:
@@ -82,9 +95,18 @@ private:
     void sortDense(std::size_t cellCount);
     void sortSparse();
     std::size_t flatIndex(const Coord& c) const;
+    //- The cells c-1, c, c+1 along axis d >= 1 that exist (clipped, or wrapped when periodic,
+    //  each once), in increasing order when not periodic; returns their count.
+    int adjacentCells(int d, std::int32_t c, std::array<std::int32_t, 3>& out) const;
+    //- The spans [first, last] of cells along axis 0 around c: one, or two when a periodic axis
+    //  wraps; returns their count.
+    int axis0Spans(std::int32_t c, std::array<std::array<std::int32_t, 2>, 2>& out) const;
 
     double maxCellsPerParticle_;
     double cellSize_;
+    Periodicity periodicity_;
+    std::array<double, Dim> cellWidth_{};
+    std::array<std::int32_t, Dim> periodicCells_{}; // cells along each periodic axis
     bool dense_ = true;
     Vector<Dim> origin_ = Vector<Dim>::Zero();
     Coord axisCells_{};

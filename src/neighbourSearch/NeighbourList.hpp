@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Types.hpp"
+#include "neighbourSearch/Periodicity.hpp"
 
 #include <cstddef>
 #include <span>
@@ -15,8 +16,13 @@ namespace mps {
 //  with the matching pair distances |x_j - x_i| in distances[] (cached so operators do not
 //  recompute them). Within a row, neighbours are in increasing index order, which makes every
 //  sum over them deterministic.
+//
+//  Across periodic axes (`periodicity`, none by default) the distances are those of the minimum
+//  image: operators take x_j - x_i from withPairDisplacement (PairDisplacement.hpp), never as
+//  x[j] - x[i], so that the vector agrees with the distance.
 struct NeighbourList {
     double radius = 0.0;              // search radius the list was built for
+    Periodicity periodicity;          // how the distances were measured
     std::vector<std::size_t> offsets; // size N+1
     std::vector<Index> neighbours;    // size offsets[N]
     std::vector<double> distances;    // size offsets[N]

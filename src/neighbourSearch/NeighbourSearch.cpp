@@ -25,13 +25,25 @@ double checkedRadius(double radius) {
 
 //- The documented inclusion metric: axes summed in order, so every caller rounds alike.
 template <int Dim>
-inline double squaredDistance(const Vector<Dim>& a, const Vector<Dim>& b) {
+inline double squaredLength(const Vector<Dim>& delta) {
     double d2 = 0.0;
     for (int d = 0; d < Dim; ++d) {
-        const double delta = a[d] - b[d];
-        d2 += delta * delta;
+        d2 += delta[d] * delta[d];
     }
     return d2;
+}
+
+//- A period shorter than two radii would let one pair meet twice within the radius.
+void checkPeriods(const Periodicity& periodicity, double radius) {
+    for (int d = 0; d < Periodicity::maxDim; ++d) {
+        const double length = periodicity.length[static_cast<std::size_t>(d)];
+        if (periodicity.along(d) && !(length >= 2.0 * radius)) {
+            throw Error(fmt::format("neighbour search: the period {} along axis {} is shorter "
+                                    "than two search radii (2 x {}): a pair would be neighbours "
+                                    "through two images",
+                                    length, d, radius));
+        }
+    }
 }
 
 //- Sort one row by neighbour index, carrying the distances. Rows of cell-sorted particles are
@@ -71,19 +83,24 @@ void sortRow(Index* ids, double* dist, std::size_t len,
 } // namespace
 
 template <int Dim>
-NeighbourSearch<Dim>::NeighbourSearch(double radius, double maxCellsPerParticle)
-    : radius_(checkedRadius(radius)), cells_(radius, maxCellsPerParticle) {}
+NeighbourSearch<Dim>::NeighbourSearch(double radius, double maxCellsPerParticle,
+                                      const Periodicity& periodicity)
+    : radius_(checkedRadius(radius)), cells_(radius, maxCellsPerParticle, periodicity) {
+    checkPeriods(periodicity, radius_);
+}
 
 template <int Dim>
+template <bool Periodic>
 std::size_t NeighbourSearch<Dim>::countRow(std::size_t i, double radius2) const {
     const auto xs = cells_.sortedPositions();
     const Vector<Dim>& xi = xs[static_cast<std::size_t>(cells_.slotOf()[i])];
+    const Periodicity& periodic = cells_.periodicity();
     typename CellList<Dim>::Ranges ranges;
     const int m = cells_.neighbourRanges(i, ranges);
     std::size_t count = 0;
     for (int r = 0; r < m; ++r) {
         for (std::size_t k = ranges[r].begin; k < ranges[r].end; ++k) {
-            count += squaredDistance<Dim>(xs[k], xi) < radius2;
+            count += squaredLength<Dim>(periodic.displacement<Periodic, Dim>(xi, xs[k])) < radius2;
         }
     }
     // i itself was counted (d2 = 0 < radius2).
@@ -91,24 +108,26 @@ std::size_t NeighbourSearch<Dim>::countRow(std::size_t i, double radius2) const 
 }
 
 template <int Dim>
+template <bool Periodic>
 void NeighbourSearch<Dim>::fillRow(std::size_t i, double radius2, NeighbourList& list) const {
     const auto xs = cells_.sortedPositions();
     const auto order = cells_.order();
     const auto self = static_cast<std::size_t>(cells_.slotOf()[i]);
     const Vector<Dim>& xi = xs[self];
+    const Periodicity& periodic = cells_.periodicity();
     typename CellList<Dim>::Ranges ranges;
     const int m = cells_.neighbourRanges(i, ranges);
     const std::size_t begin = list.offsets[i];
     const std::size_t length = list.offsets[i + 1] - begin;
     Index* ids = list.neighbours.data() + begin;
-    double* dist = list.distances.data() + begin; // d2 here, square roots taken in build()
+    double* dist = list.distances.data() + begin; // d2 here, square roots taken in buildRows()
     // Branch-free compaction: each candidate is written at the cursor, which advances only for
     // accepted ones (the accept pattern is random, a branch on it would mispredict often). The
     // guard keeps the writes inside the row; it only turns false once the row is complete.
     std::size_t accepted = 0;
     for (int r = 0; r < m; ++r) {
         for (std::size_t k = ranges[r].begin; k < ranges[r].end; ++k) {
-            const double d2 = squaredDistance<Dim>(xs[k], xi);
+            const double d2 = squaredLength<Dim>(periodic.displacement<Periodic, Dim>(xi, xs[k]));
             if (accepted < length) {
                 ids[accepted] = order[k];
                 dist[accepted] = d2;
@@ -142,14 +161,25 @@ void NeighbourSearch<Dim>::build(std::span<const Vector<Dim>> x, NeighbourList& 
                      x.size(), gridCells);
     }
 
-    const std::size_t n = x.size();
+    list.periodicity = cells_.periodicity();
+    if (list.periodicity.any()) {
+        buildRows<true>(list);
+    } else {
+        buildRows<false>(list);
+    }
+}
+
+template <int Dim>
+template <bool Periodic>
+void NeighbourSearch<Dim>::buildRows(NeighbourList& list) {
+    const std::size_t n = cells_.size();
     const double radius2 = radius_ * radius_;
     list.radius = radius_;
     list.offsets.resize(n + 1);
     list.offsets[0] = 0;
 
     // Count pass: independent per particle.
-    parallelFor(n, [&](std::size_t i) { list.offsets[i + 1] = countRow(i, radius2); });
+    parallelFor(n, [&](std::size_t i) { list.offsets[i + 1] = countRow<Periodic>(i, radius2); });
     for (std::size_t i = 0; i < n; ++i) {
         list.offsets[i + 1] += list.offsets[i];
     }
@@ -163,7 +193,7 @@ void NeighbourSearch<Dim>::build(std::span<const Vector<Dim>> x, NeighbourList& 
     list.distances.resize(pairs);
 
     // Fill pass: rows are disjoint, independent per particle (sort scratch per thread).
-    parallelFor(n, [&](std::size_t i) { fillRow(i, radius2, list); });
+    parallelFor(n, [&](std::size_t i) { fillRow<Periodic>(i, radius2, list); });
     // The fill pass stored d2; one packed square root over all pairs (Eigen's is vectorised,
     // std::sqrt in a loop is not because of errno; both are correctly rounded, so identical).
     auto distances =

@@ -19,17 +19,27 @@ namespace mps {
 //  particles and are neighbours of each other. The rule is symmetric to the last bit, so the
 //  lists are: j in row i iff i in row j, with the same distance. Rows are in increasing index.
 //
+//  Periodic axes (Periodicity): a pair's displacement is the minimum image, and cells wrap
+//  (CellList), so a particle near the end of a period finds those near its start. A period must
+//  be at least two radii, so that no pair has two images within the radius. Without periodic
+//  axes the passes over pairs are the same code as before periodicity existed (a template
+//  parameter, chosen once per build()).
+//
 //  Errors (mps::Error): a non-finite position; particles spread over more than 2^30 cells along
-//  an axis. Spread-out clouds below that limit switch to a sparse grid (see CellList) and stay
-//  exact; a warning is logged the first time.
+//  an axis; a period shorter than two radii. Spread-out clouds below that limit switch to a sparse
+//  grid (see CellList) and stay exact; a warning is logged the first time.
 template <int Dim>
 class NeighbourSearch {
 public:
     //- Cells are radius wide (times 1 + CellList::sizeMargin). maxCellsPerParticle bounds the
     //  memory of the dense grid (see CellList).
-    explicit NeighbourSearch(double radius, double maxCellsPerParticle = 8.0);
+    explicit NeighbourSearch(double radius, double maxCellsPerParticle = 8.0,
+                             const Periodicity& periodicity = Periodicity::none());
+    NeighbourSearch(double radius, const Periodicity& periodicity)
+        : NeighbourSearch(radius, 8.0, periodicity) {}
 
     double radius() const { return radius_; }
+    const Periodicity& periodicity() const { return cells_.periodicity(); }
 
     //- Cell list + CSR list for positions x. Fills `list` in place: its vectors keep their
     //  capacity, so steps with an unchanged particle count do not reallocate (the pair storage
@@ -45,8 +55,12 @@ public:
     const CellList<Dim>& cells() const { return cells_; }
 
 private:
+    template <bool Periodic>
     std::size_t countRow(std::size_t i, double radius2) const;
+    template <bool Periodic>
     void fillRow(std::size_t i, double radius2, NeighbourList& list) const;
+    template <bool Periodic>
+    void buildRows(NeighbourList& list);
 
     double radius_;
     CellList<Dim> cells_;

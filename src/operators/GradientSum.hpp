@@ -4,6 +4,7 @@
 #include "core/Types.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbourSearch/NeighbourList.hpp"
+#include "neighbourSearch/PairDisplacement.hpp"
 #include "operators/OperatorChecks.hpp"
 
 #include <cstdint>
@@ -28,21 +29,23 @@ void gradientSum(const char* op, std::span<const Vector<Dim>> x, const Neighbour
         throw Error(fmt::format("{}: reference number density n0 = {} must be positive", op, n0));
     }
     const double factor = Dim / n0;
-    parallelFor(list.size(), [&](std::size_t i) {
-        Vector<Dim> sum = Vector<Dim>::Zero();
-        if (participates[i]) {
-            const auto neighbours = list.of(i);
-            const auto distances = list.distancesOf(i);
-            for (std::size_t k = 0; k < neighbours.size(); ++k) {
-                const Index j = neighbours[k];
-                const double r = distances[k];
-                if (!participates[j] || !(r > 0.0) || r >= re) {
-                    continue;
+    withPairDisplacement<Dim>(list, [&](const auto& delta) {
+        parallelFor(list.size(), [&](std::size_t i) {
+            Vector<Dim> sum = Vector<Dim>::Zero();
+            if (participates[i]) {
+                const auto neighbours = list.of(i);
+                const auto distances = list.distancesOf(i);
+                for (std::size_t k = 0; k < neighbours.size(); ++k) {
+                    const Index j = neighbours[k];
+                    const double r = distances[k];
+                    if (!participates[j] || !(r > 0.0) || r >= re) {
+                        continue;
+                    }
+                    sum += (coefficient(i, j) * kernel.weight(r, re) / (r * r)) * delta(x[i], x[j]);
                 }
-                sum += (coefficient(i, j) * kernel.weight(r, re) / (r * r)) * (x[j] - x[i]);
             }
-        }
-        grad[i] = factor * sum;
+            grad[i] = factor * sum;
+        });
     });
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Parallel.hpp"
+#include "neighbourSearch/PairDisplacement.hpp"
 #include "operators/OperatorChecks.hpp"
 
 #include <cmath>
@@ -34,23 +35,26 @@ void strainRate(std::span<const std::type_identity_t<Vector<Dim>>> x,
         throw Error(fmt::format("{}: n0 = {} must be positive", op, n0));
     }
     using Tensor = Eigen::Matrix<double, Dim, Dim>;
-    parallelFor(list.size(), [&](std::size_t i) {
-        Tensor grad = Tensor::Zero(); // grad(a, b) = du_a/dx_b
-        const auto neighbours = list.of(i);
-        const auto distances = list.distancesOf(i);
-        for (std::size_t k = 0; k < neighbours.size(); ++k) {
-            const auto j = static_cast<std::size_t>(neighbours[k]);
-            const double r = distances[k];
-            if (!use[j] || !(r > 0.0) || r >= re) {
-                continue;
+    withPairDisplacement<Dim>(list, [&](const auto& delta) {
+        parallelFor(list.size(), [&](std::size_t i) {
+            Tensor grad = Tensor::Zero(); // grad(a, b) = du_a/dx_b
+            const auto neighbours = list.of(i);
+            const auto distances = list.distancesOf(i);
+            for (std::size_t k = 0; k < neighbours.size(); ++k) {
+                const auto j = static_cast<std::size_t>(neighbours[k]);
+                const double r = distances[k];
+                if (!use[j] || !(r > 0.0) || r >= re) {
+                    continue;
+                }
+                // eq (6) per component: (u_j - u_i) (x_j - x_i)^T w / r^2
+                grad += (kernel.weight(r, re) / (r * r)) * (u[j] - u[i]) *
+                        delta(x[i], x[j]).transpose();
             }
-            // eq (6) per component: (u_j - u_i) (x_j - x_i)^T w / r^2
-            grad += (kernel.weight(r, re) / (r * r)) * (u[j] - u[i]) * (x[j] - x[i]).transpose();
-        }
-        grad *= Dim / n0;
-        const Tensor s = 0.5 * (grad + grad.transpose());
-        result[i] = invariant == StrainInvariant::magnitude ? std::sqrt(2.0 * s.squaredNorm())
-                                                            : std::abs(s(0, 1));
+            grad *= Dim / n0;
+            const Tensor s = 0.5 * (grad + grad.transpose());
+            result[i] = invariant == StrainInvariant::magnitude ? std::sqrt(2.0 * s.squaredNorm())
+                                                                : std::abs(s(0, 1));
+        });
     });
 }
 

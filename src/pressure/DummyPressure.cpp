@@ -51,7 +51,8 @@ std::size_t DummyPressure<Dim>::apply(std::span<const Vector<Dim>> x,
             p[d] = p[s];
             increment_[d] = increment_[s];
             if (rule_ == Rule::hydrostatic && increment_[s]) {
-                p[d] += rho_ * g_.dot(x[d] - x[s]); // hydrostatic: grad p = rho g
+                p[d] +=
+                    rho_ * g_.dot(list.periodicity.minimumImage<Dim>(x[s], x[d])); // grad p = rho g
             }
             pass_[d] = pass;
             ++set;

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Parallel.hpp"
+#include "neighbourSearch/PairDisplacement.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -58,9 +59,8 @@ VariationalProjection<Dim>::VariationalProjection(const Kernel& kernel, double r
 }
 
 template <int Dim>
-Vector<Dim> VariationalProjection<Dim>::pairSlope(const Vector<Dim>& xf, const Vector<Dim>& xi,
-                                                  double r) const {
-    return (slope(kernel_, r, re_) / r) * (xf - xi);
+Vector<Dim> VariationalProjection<Dim>::pairSlope(const Vector<Dim>& xfMinusXi, double r) const {
+    return (slope(kernel_, r, re_) / r) * xfMinusXi;
 }
 
 template <int Dim>
@@ -69,16 +69,18 @@ void VariationalProjection<Dim>::gradient(std::span<const Vector<Dim>> x, const 
                                           std::span<const ParticleKind> kinds,
                                           std::span<Vector<Dim>> grad) const {
     const double factor = c_ / n0_;
-    parallelFor(list.size(), [&](std::size_t f) { // each f writes grad[f] only
-        Vector<Dim> sum = Vector<Dim>::Zero();
-        if (kinds[f] == ParticleKind::fluid) {
-            forPairs(list, f, [&](std::size_t j, double r) {
-                const double pj = kinds[j] == ParticleKind::dummy ? 0.0 : p[j];
-                // p_j dn_j/dx_f + p_f (the pair's part of dn_f/dx_f)
-                sum += (pj + p[f]) * pairSlope(x[f], x[j], r);
-            });
-        }
-        grad[f] = factor * sum;
+    withPairDisplacement<Dim>(list, [&](const auto& delta) {
+        parallelFor(list.size(), [&](std::size_t f) { // each f writes grad[f] only
+            Vector<Dim> sum = Vector<Dim>::Zero();
+            if (kinds[f] == ParticleKind::fluid) {
+                forPairs(list, f, [&](std::size_t j, double r) {
+                    const double pj = kinds[j] == ParticleKind::dummy ? 0.0 : p[j];
+                    // p_j dn_j/dx_f + p_f (the pair's part of dn_f/dx_f)
+                    sum += (pj + p[f]) * pairSlope(delta(x[j], x[f]), r);
+                });
+            }
+            grad[f] = factor * sum;
+        });
     });
 }
 
@@ -92,29 +94,31 @@ void VariationalProjection<Dim>::assemble(std::span<const Vector<Dim>> x, const 
     const double unitWeight = 1.0 / (1.0 + mu_); // smooth modes, where J J^T ~ A_lap: weight 1
     const double coefficient = unitWeight * c_ / (rho_ * n0_ * n0_);
     triplets_.clear();
-    for (std::size_t f = 0; f < list.size(); ++f) {
-        if (kinds[f] != ParticleKind::fluid) {
-            continue;
-        }
-        // Column f of J over the unknowns: dn_i/dx_f of each neighbour i, and dn_f/dx_f.
-        column_.clear();
-        Vector<Dim> self = Vector<Dim>::Zero();
-        forPairs(list, f, [&](std::size_t j, double r) {
-            const Vector<Dim> s = pairSlope(x[f], x[j], r);
-            self += s;
-            if (unknownOf[j] >= 0) {
-                column_.emplace_back(unknownOf[j], s);
+    withPairDisplacement<Dim>(list, [&](const auto& delta) {
+        for (std::size_t f = 0; f < list.size(); ++f) {
+            if (kinds[f] != ParticleKind::fluid) {
+                continue;
             }
-        });
-        if (unknownOf[f] >= 0) {
-            column_.emplace_back(unknownOf[f], self);
-        }
-        for (const auto& [a, ja] : column_) {
-            for (const auto& [c, jc] : column_) {
-                triplets_.emplace_back(a, c, coefficient * ja.dot(jc));
+            // Column f of J over the unknowns: dn_i/dx_f of each neighbour i, and dn_f/dx_f.
+            column_.clear();
+            Vector<Dim> self = Vector<Dim>::Zero();
+            forPairs(list, f, [&](std::size_t j, double r) {
+                const Vector<Dim> s = pairSlope(delta(x[j], x[f]), r);
+                self += s;
+                if (unknownOf[j] >= 0) {
+                    column_.emplace_back(unknownOf[j], s);
+                }
+            });
+            if (unknownOf[f] >= 0) {
+                column_.emplace_back(unknownOf[f], self);
+            }
+            for (const auto& [a, ja] : column_) {
+                for (const auto& [c, jc] : column_) {
+                    triplets_.emplace_back(a, c, coefficient * ja.dot(jc));
+                }
             }
         }
-    }
+    });
     for (Index k = 0; k < m; ++k) {
         for (SparseMatrix::InnerIterator it(laplacian, k); it; ++it) {
             triplets_.emplace_back(k, it.col(), unitWeight * mu_ * it.value());

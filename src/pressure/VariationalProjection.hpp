@@ -39,7 +39,7 @@ public:
                   std::span<Vector<Dim>> grad) const;
 
     //- A = [(c/(rho n0^2)) J J^T + mu laplacian] / (1 + mu) over the unknowns of unknownOf (-1: not
-    //one).
+    // one).
     //  An unknown that neither term reaches (no fluid within re, no neighbour in the Laplacian)
     //  gets a unit-scale diagonal and b = 0: p = 0 there, where no particle would feel it.
     void assemble(std::span<const Vector<Dim>> x, const NeighbourList& list,
@@ -65,8 +65,9 @@ private:
             }
         }
     }
-    //- J_if for a neighbour i of f at distance r (i != f): w'(r) (x_f - x_i)/r.
-    Vector<Dim> pairSlope(const Vector<Dim>& xf, const Vector<Dim>& xi, double r) const;
+    //- J_if for a neighbour i of f at distance r (i != f): w'(r) (x_f - x_i)/r, given
+    //  x_f - x_i (the pair's displacement, PairDisplacement).
+    Vector<Dim> pairSlope(const Vector<Dim>& xfMinusXi, double r) const;
 
     const Kernel& kernel_;
     double re_, n0_, rho_, mu_, c_;

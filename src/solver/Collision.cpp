@@ -1,6 +1,7 @@
 #include "solver/Collision.hpp"
 
 #include "core/Parallel.hpp"
+#include "neighbourSearch/PairDisplacement.hpp"
 
 namespace mps {
 
@@ -28,32 +29,36 @@ std::size_t Collision<Dim>::apply(ParticleSet<Dim>& set, const NeighbourList& li
     du_.assign(set.size(), Vector<Dim>::Zero());
     const double d2 = distance_ * distance_;
     // Each particle gathers its own change (and counts its pairs): deterministic in parallel.
-    const double pairs = deterministicSum(set.size(), [&](std::size_t i) {
-        if (kinds[i] != ParticleKind::fluid) {
-            return 0.0;
-        }
-        double seen = 0.0;
-        for (Index j : list.of(i)) {
-            const auto jj = static_cast<std::size_t>(j);
-            if (kinds[jj] == ParticleKind::dummy) {
-                continue;
+    double pairs = 0.0;
+    withPairDisplacement<Dim>(list, [&](const auto& delta) {
+        pairs = deterministicSum(set.size(), [&](std::size_t i) {
+            if (kinds[i] != ParticleKind::fluid) {
+                return 0.0;
             }
-            const Vector<Dim> rij = x[jj] - x[i];
-            const double r2 = rij.squaredNorm();
-            if (r2 >= d2 || r2 == 0.0) {
-                continue;
+            double seen = 0.0;
+            for (Index j : list.of(i)) {
+                const auto jj = static_cast<std::size_t>(j);
+                if (kinds[jj] == ParticleKind::dummy) {
+                    continue;
+                }
+                const Vector<Dim> rij = delta(x[i], x[jj]);
+                const double r2 = rij.squaredNorm();
+                if (r2 >= d2 || r2 == 0.0) {
+                    continue;
+                }
+                const Vector<Dim> e = rij / std::sqrt(r2);
+                const double approach = (u[i] - u[jj]).dot(e);
+                if (approach <= 0.0) {
+                    continue; // separating pairs are left alone
+                }
+                // Lee et al. 2011: impulse (1 + e) m_i m_j/(m_i + m_j) (u_i - u_j).e_ij, per
+                // unit m_i.
+                const double share = kinds[jj] == ParticleKind::fluid ? 0.5 : 1.0;
+                du_[i] -= share * (1.0 + settings_.restitution) * approach * e;
+                seen += 1.0;
             }
-            const Vector<Dim> e = rij / std::sqrt(r2);
-            const double approach = (u[i] - u[jj]).dot(e);
-            if (approach <= 0.0) {
-                continue; // separating pairs are left alone
-            }
-            // Lee et al. 2011: impulse (1 + e) m_i m_j/(m_i + m_j) (u_i - u_j).e_ij per unit m_i.
-            const double share = kinds[jj] == ParticleKind::fluid ? 0.5 : 1.0;
-            du_[i] -= share * (1.0 + settings_.restitution) * approach * e;
-            seen += 1.0;
-        }
-        return seen;
+            return seen;
+        });
     });
     auto& xs = set.positions();
     parallelFor(set.size(), [&](std::size_t i) {
