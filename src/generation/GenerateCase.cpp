@@ -31,6 +31,10 @@ void generateCase(const CaseOptions& options) {
     generateDict.logSettings();
 
     auto particles = generator.generate();
+    if (generator.tank().periodicity.any()) {
+        Log::info("periodic: {} (no walls at its ends)",
+                  generator.tank().periodicity.describe(dim));
+    }
     Log::info("{} particles: {} fluid, {} wall, {} dummy, {} moving wall", particles.size(),
               particles.count(ParticleKind::fluid), particles.count(ParticleKind::wall),
               particles.count(ParticleKind::dummy), particles.count(ParticleKind::movingBody));
@@ -46,7 +50,7 @@ void generateCase(const CaseOptions& options) {
                      "layers (tank.dummyLayers)",
                      walls.belowBeta, beta);
     }
-    fillNumberDensity(particles, schemes);
+    fillNumberDensity(particles, schemes, generator.tank().periodicity);
 
     if (options.dryRun) {
         Log::info("dry run: nothing written");

@@ -10,10 +10,11 @@
 namespace mps {
 
 template <int Dim>
-void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes<Dim>& schemes) {
+void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes<Dim>& schemes,
+                       const Periodicity& periodicity) {
     const double re = schemes.reNumberDensity();
     NeighbourList list;
-    NeighbourSearch<Dim>(re).build(set.positions(), list);
+    NeighbourSearch<Dim>(re, periodicity).build(set.positions(), list);
     numberDensity(list, *schemes.kernel, re, set.numberDensity()); // eq (3)
 }
 
@@ -21,7 +22,7 @@ template <int Dim>
 WallCompleteness checkWallCompleteness(const ParticleGenerator<Dim>& generator,
                                        const MpsSchemes<Dim>& schemes, double beta) {
     auto full = generator.filledTank();
-    fillNumberDensity(full, schemes);
+    fillNumberDensity(full, schemes, generator.tank().periodicity);
     const double re = schemes.reNumberDensity();
     const auto& tank = generator.tank();
 
@@ -41,8 +42,8 @@ WallCompleteness checkWallCompleteness(const ParticleGenerator<Dim>& generator,
     return report;
 }
 
-template void fillNumberDensity<2>(ParticleSet<2>&, const MpsSchemes<2>&);
-template void fillNumberDensity<3>(ParticleSet<3>&, const MpsSchemes<3>&);
+template void fillNumberDensity<2>(ParticleSet<2>&, const MpsSchemes<2>&, const Periodicity&);
+template void fillNumberDensity<3>(ParticleSet<3>&, const MpsSchemes<3>&, const Periodicity&);
 template WallCompleteness checkWallCompleteness<2>(const ParticleGenerator<2>&,
                                                    const MpsSchemes<2>&, double);
 template WallCompleteness checkWallCompleteness<3>(const ParticleGenerator<3>&,

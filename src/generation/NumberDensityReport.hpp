@@ -6,9 +6,11 @@
 
 namespace mps {
 
-//- Fills set.numberDensity() with eq (3) at radius re_n, so the written initial state shows n.
+//- Fills set.numberDensity() with eq (3) at radius re_n, so the written initial state shows n
+//  (neighbours across the tank's periodic axes included).
 template <int Dim>
-void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes<Dim>& schemes);
+void fillNumberDensity(ParticleSet<Dim>& set, const MpsSchemes<Dim>& schemes,
+                       const Periodicity& periodicity);
 
 //- Are the wall and dummy layers deep enough? With the tank full of fluid, every wall particle
 //  should see a complete neighbourhood (n/n0 = 1), or the solver would flag it as free surface.

@@ -1,5 +1,6 @@
 #include "generation/ParticleGenerator.hpp"
 
+#include "case/TankPeriodicity.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
@@ -49,6 +50,8 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
     tank_.max = tank.get<Vector<Dim>>("max");
     tank_.openTop = tank.getOrDefault("openTop", true);
     tank_.wallLayers = tank.getIntOrDefault("wallLayers", 2, Range::closed(1, 10));
+    // Before the tank's own size checks, so that a period off the lattice is reported as such.
+    tank_.periodicity = readTankPeriodicity<Dim>(tank, spacing_, schemes.reLargest());
     // The tank's size is max - min: either corner may be the wrong one.
     const auto failExtent = [&](const std::string& message) {
         tank.failPair("max", "min",
@@ -201,9 +204,10 @@ void ParticleGenerator<Dim>::checkInsideTank(const Dictionary& dict, const Fluid
     if (below || (hi.array() > tank_.max.array() + tol).any()) {
         // A box is reported at its corner; a polygon or ramp (no corners given) at its entry.
         const std::string key = below ? "min" : "max";
-        dict.fail(dict.found(key) ? key : "", fmt::format("{} '{}' spans {} to {}, outside the tank {} to {}", what, name,
-                                   vectorText(lo), vectorText(hi), vectorText(tank_.min),
-                                   vectorText(tank_.max)));
+        dict.fail(dict.found(key) ? key : "",
+                  fmt::format("{} '{}' spans {} to {}, outside the tank {} to {}", what, name,
+                              vectorText(lo), vectorText(hi), vectorText(tank_.min),
+                              vectorText(tank_.max)));
     }
 }
 
@@ -416,6 +420,9 @@ void ParticleGenerator<Dim>::addWalls(ParticleSet<Dim>& set) const {
     const int layers = tank_.wallLayers + tank_.dummyLayers;
     LatticeBox<Dim> outer = in;
     for (int d = 0; d < Dim; ++d) {
+        if (tank_.periodicity.along(d)) {
+            continue; // no walls at a periodic axis' ends: the fluid continues across the seam
+        }
         outer.lower[d] -= layers;
         outer.upper[d] += (d == Dim - 1 && tank_.openTop) ? 0 : layers;
     }

@@ -5,6 +5,7 @@
 #include "generation/FluidRegion.hpp"
 #include "generation/LatticeBox.hpp"
 #include "motion/SolitaryWave.hpp"
+#include "neighbourSearch/Periodicity.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <memory>
@@ -31,6 +32,8 @@ public:
         int wallLayers = 2;
         int dummyLayers = 0;
         LatticeBox<Dim> interior; // interior cells, relative to min
+        //- Axes without walls, repeating over [min, max) (`periodic`, TankPeriodicity.hpp).
+        Periodicity periodicity;
     };
 
     struct FluidBlock {

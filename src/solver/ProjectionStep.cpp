@@ -10,12 +10,27 @@ template <int Dim>
 ProjectionStep<Dim>::ProjectionStep(const MpsSchemes<Dim>& schemes,
                                     const TransportProperties<Dim>& transport,
                                     MomentumTransportModel<Dim>& closure,
-                                    PressureEquation<Dim>& pressure)
+                                    PressureEquation<Dim>& pressure, const Periodicity& periodicity)
     : schemes_(schemes), transport_(transport), closure_(closure), pressure_(pressure),
-      collision_(schemes.collision, schemes.particleSpacing), search_(schemes.reLargest()),
+      collision_(schemes.collision, schemes.particleSpacing),
+      search_(schemes.reLargest(), periodicity), periodicity_(periodicity),
       n0Gradient_(
           referenceDensity<Dim>(*schemes.kernel, schemes.reGradient(), schemes.particleSpacing)
               .n0) {}
+
+template <int Dim>
+void ProjectionStep<Dim>::wrapPositions(ParticleSet<Dim>& set) const {
+    if (!periodicity_.any()) {
+        return;
+    }
+    auto& x = set.positions();
+    const auto& kinds = set.kinds();
+    parallelFor(set.size(), [&](std::size_t i) {
+        if (kinds[i] == ParticleKind::fluid) { // bodies follow their prescribed motion
+            periodicity_.wrap<Dim>(x[i]);
+        }
+    });
+}
 
 template <int Dim>
 typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Dim>& set,
@@ -53,6 +68,7 @@ typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Di
 
     // 3. collisions, on the candidate pairs at x^k (particles moved < maxCo l0)
     report.collisions = collision_.apply(set, list_, dt);
+    wrapPositions(set);
     report.stages.explicitStep = clock.lap();
 
     // 4. neighbours at x*, n*, pressure equation
@@ -82,6 +98,7 @@ typename ProjectionStep<Dim>::Report ProjectionStep<Dim>::advance(ParticleSet<Di
             x[i] += dt * du;
         }
     });
+    wrapPositions(set);
     report.stages.correction = clock.lap();
     return report;
 }

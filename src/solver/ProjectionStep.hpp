@@ -24,6 +24,8 @@ namespace mps {
 //  Only fluid particles and moving bodies move: a body (wall and dummy particles) takes its
 //  prescribed displacement in step 2, so n* and the pressure equation see it where it is at
 //  t + dt; fixed walls and dummies keep their position and velocity.
+//  Along periodic axes (Periodicity) the neighbours and every operator see across the seam, and
+//  the moved particles are wrapped back into the period after steps 3 and 5.
 template <int Dim>
 class ProjectionStep {
 public:
@@ -34,7 +36,8 @@ public:
     };
 
     ProjectionStep(const MpsSchemes<Dim>& schemes, const TransportProperties<Dim>& transport,
-                   MomentumTransportModel<Dim>& closure, PressureEquation<Dim>& pressure);
+                   MomentumTransportModel<Dim>& closure, PressureEquation<Dim>& pressure,
+                   const Periodicity& periodicity);
 
     //- Advance the particles at `time` by dt.
     Report advance(ParticleSet<Dim>& set, double time, double dt);
@@ -46,6 +49,9 @@ public:
     const std::vector<std::uint8_t>& surface() const { return surface_; }
 
 private:
+    //- Bring the fluid particles back into the period (a no-op without one).
+    void wrapPositions(ParticleSet<Dim>& set) const;
+
     const MpsSchemes<Dim>& schemes_;
     const TransportProperties<Dim>& transport_;
     MomentumTransportModel<Dim>& closure_;
@@ -53,6 +59,7 @@ private:
     Collision<Dim> collision_;
     const RigidBodies<Dim>* bodies_ = nullptr;
     NeighbourSearch<Dim> search_;
+    Periodicity periodicity_;
     double n0Gradient_;
 
     // Work arrays kept between steps (no allocation once sizes settle).

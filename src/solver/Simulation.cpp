@@ -1,5 +1,6 @@
 #include "solver/Simulation.hpp"
 
+#include "case/TankPeriodicity.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "core/StopSignal.hpp"
@@ -10,6 +11,7 @@
 #include "io/VtuReader.hpp"
 #include "operators/NumberDensity.hpp"
 #include "operators/ReferenceDensity.hpp"
+#include "solver/PeriodCheck.hpp"
 #include "solver/SpacingCheck.hpp"
 
 #include <algorithm>
@@ -77,6 +79,8 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
     solutionDict.checkUnknownKeys();
 
     dictionaries_ = {controlDict, schemesDict, transportDict, transportModelDict, solutionDict};
+    periodicity_ =
+        readCasePeriodicity<Dim>(caseDir_, schemes_.particleSpacing, schemes_.reLargest());
 
     // ---- the start time ----
     const auto times = listTimeDirectories(caseDir_);
@@ -120,6 +124,7 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
     // Dummies never move with the fluid, so their depth is judged at any start.
     checkDummyDepth(particles_, schemes_.particleSpacing, schemes_.radiiInSpacings.largest(),
                     startName);
+    checkInsidePeriod(particles_, periodicity_, startName);
     time_ = startTime_;
     haveRestartRecord_ = false;
     deltaT_ = control_.deltaT;
@@ -157,7 +162,8 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
     // ---- fields and stages ----
     particles_.addScalarField("freeSurface");
     closure_->allocateFields(particles_);
-    step_ = std::make_unique<ProjectionStep<Dim>>(schemes_, transport_, *closure_, *pressure_);
+    step_ = std::make_unique<ProjectionStep<Dim>>(schemes_, transport_, *closure_, *pressure_,
+                                                  periodicity_);
     step_->setBodies(bodies_.get());
     // lambda0 / (2d): the explicit diffusion limit of the Laplacian of eq (8).
     timeStep_ = std::make_unique<TimeStepControl>(control_, schemes_.particleSpacing,
@@ -205,6 +211,10 @@ void Simulation<Dim>::logSettings() const {
               particles_.count(ParticleKind::movingBody));
     if (bodies_) {
         bodies_->logSummary();
+    }
+    if (periodicity_.any()) {
+        Log::info("periodic: {} (tank.periodic, system/generateParticlesDict.yaml)",
+                  periodicity_.describe(Dim));
     }
     Log::info("closure {}; blow-up limits: |u| < {:.4g} m/s", closure_->name(),
               blowUp_->maxVelocity());

@@ -66,6 +66,7 @@ private:
     std::unique_ptr<TimeStepControl> timeStep_;
     std::unique_ptr<BlowUpDetector<Dim>> blowUp_;
 
+    Periodicity periodicity_; // tank.periodic of system/generateParticlesDict.yaml
     ParticleSet<Dim> particles_;
     double startTime_ = 0.0;
     double time_ = 0.0;

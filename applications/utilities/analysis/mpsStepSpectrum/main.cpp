@@ -5,6 +5,7 @@
 // snapshot in seconds instead of a run that blows up.
 
 #include "case/MpsSchemes.hpp"
+#include "case/TankPeriodicity.hpp"
 #include "case/TransportProperties.hpp"
 #include "core/Application.hpp"
 #include "core/Dictionary.hpp"
@@ -48,7 +49,9 @@ void analyse(const mps::CaseOptions& options, const std::string& timeDir, double
     for (const auto* d : {&schemesDict, &transportDict, &closureDict, &solution}) {
         d->checkUnknownKeys();
     }
-    ProjectionStep<Dim> step(schemes, transport, *closure, pressure);
+    ProjectionStep<Dim> step(
+        schemes, transport, *closure, pressure,
+        readCasePeriodicity<Dim>(caseDir, schemes.particleSpacing, schemes.reLargest()));
 
     double time = 0;
     const auto base = readVtu<Dim>(caseDir / timeDir / "particles.vtu", &time);
