@@ -53,7 +53,7 @@ Periodicity readTankPeriodicity(const Dictionary& tank, double spacing, double l
         if (!(whole >= 1.0) || std::abs(cells - whole) > latticeTolerance * std::max(1.0, whole)) {
             tank.failPair("periodic", "max",
                           fmt::format("the period along {} is the tank's extent max - min = {} "
-                                      "m, {} particle spacings ({} m); it must be a whole "
+                                      "m, {:.6g} particle spacings ({} m); it must be a whole "
                                       "number so that the lattice continues across the seam",
                                       axis, length, cells, spacing));
         }
