@@ -46,6 +46,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <malloc.h>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -78,8 +79,11 @@ double statusBytes(const std::string& key) {
     return 0.0;
 }
 
-// The high-water mark starts again from the current resident set (Linux 4.0 and later).
+// The high-water mark starts again from the current resident set (Linux 4.0 and later), after
+// the heap has given back what earlier runs freed: glibc keeps freed memory (and, once a large
+// block was freed, serves the next ones from the heap), which a later run would reuse unseen.
 void resetPeakMemory() {
+    malloc_trim(0);
     std::ofstream("/proc/self/clear_refs") << "5";
 }
 
@@ -225,6 +229,14 @@ int main(int argc, char** argv) {
     try {
         std::vector<StageRow> stages;
         std::vector<SolverRow> solves;
+        if (!solver.empty()) {
+            // once per process costs (hypre's MPI start for AMG: ~0.4 s) out of the first row
+            const fs::path warm = mps::bench::makeDamBreakCase(tutorial, 10, 0.001, "Warmup");
+            const fs::path file = warm / "system/mpsSolution.yaml";
+            mps::bench::writeText(file, withSolver(mps::bench::readText(file), solver));
+            runCase(warm, 10);
+            fs::remove_all(warm);
+        }
         for (const int n : divisions) {
             fs::path dir;
             for (const int threads : threadCounts) {
