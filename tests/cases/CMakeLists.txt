@@ -142,6 +142,10 @@ add_test(NAME tutorial.damBreak.generate
 add_test(NAME tutorial.damBreak.compareFront
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkCompareFront ${PROJECT_SOURCE_DIR}/tutorials/damBreak)
 
+# The dam-break Figure 4 script: the heights of a synthetic profile, a failed run's reason.
+add_test(NAME tutorial.damBreak.figure4
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkFigure4 ${PROJECT_SOURCE_DIR}/tutorials/damBreak)
+
 # The Scott Russell validation script: Table 3, amplitude, vortex and KdV on synthetic tables.
 add_test(NAME tutorial.scottRussell.table3
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTable3
