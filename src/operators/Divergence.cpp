@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/Parallel.hpp"
 #include "neighbourSearch/PairDisplacement.hpp"
+#include "operators/NeighboursWithin.hpp"
 #include "operators/OperatorChecks.hpp"
 
 #include <fmt/core.h>
@@ -28,17 +29,12 @@ void divergence(std::span<const std::type_identity_t<Vector<Dim>>> x, const Neig
         parallelFor(list.size(), [&](std::size_t i) {
             double sum = 0.0;
             if (participates[i]) {
-                const auto neighbours = list.of(i);
-                const auto distances = list.distancesOf(i);
-                for (std::size_t k = 0; k < neighbours.size(); ++k) {
-                    const Index j = neighbours[k];
-                    const double r = distances[k];
-                    if (!participates[j] || !(r > 0.0) || r >= re) {
-                        continue;
-                    }
-                    // KO96: (u_j - u_i) . r_ij w / r^2
-                    sum += (u[j] - u[i]).dot(delta(x[i], x[j])) * kernel.weight(r, re) / (r * r);
-                }
+                detail::forNeighboursWithin<Dim>(list, i, re, participates, x, delta,
+                                                 [&](Index j, double r, const Vector<Dim>& rij) {
+                                                     // KO96: (u_j - u_i) . r_ij w / r^2
+                                                     sum += (u[j] - u[i]).dot(rij) *
+                                                            kernel.weight(r, re) / (r * r);
+                                                 });
             }
             div[i] = factor * sum;
         });

@@ -5,6 +5,7 @@
 #include "kernels/Kernel.hpp"
 #include "neighbourSearch/NeighbourList.hpp"
 #include "neighbourSearch/PairDisplacement.hpp"
+#include "operators/NeighboursWithin.hpp"
 #include "operators/OperatorChecks.hpp"
 
 #include <cstdint>
@@ -33,16 +34,11 @@ void gradientSum(const char* op, std::span<const Vector<Dim>> x, const Neighbour
         parallelFor(list.size(), [&](std::size_t i) {
             Vector<Dim> sum = Vector<Dim>::Zero();
             if (participates[i]) {
-                const auto neighbours = list.of(i);
-                const auto distances = list.distancesOf(i);
-                for (std::size_t k = 0; k < neighbours.size(); ++k) {
-                    const Index j = neighbours[k];
-                    const double r = distances[k];
-                    if (!participates[j] || !(r > 0.0) || r >= re) {
-                        continue;
-                    }
-                    sum += (coefficient(i, j) * kernel.weight(r, re) / (r * r)) * delta(x[i], x[j]);
-                }
+                forNeighboursWithin<Dim>(
+                    list, i, re, participates, x, delta,
+                    [&](Index j, double r, const Vector<Dim>& rij) {
+                        sum += (coefficient(i, j) * kernel.weight(r, re) / (r * r)) * rij;
+                    });
             }
             grad[i] = factor * sum;
         });

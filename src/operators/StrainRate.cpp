@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/Parallel.hpp"
 #include "neighbourSearch/PairDisplacement.hpp"
+#include "operators/NeighboursWithin.hpp"
 #include "operators/OperatorChecks.hpp"
 
 #include <cmath>
@@ -38,18 +39,11 @@ void strainRate(std::span<const std::type_identity_t<Vector<Dim>>> x,
     withPairDisplacement<Dim>(list, [&](const auto& delta) {
         parallelFor(list.size(), [&](std::size_t i) {
             Tensor grad = Tensor::Zero(); // grad(a, b) = du_a/dx_b
-            const auto neighbours = list.of(i);
-            const auto distances = list.distancesOf(i);
-            for (std::size_t k = 0; k < neighbours.size(); ++k) {
-                const auto j = static_cast<std::size_t>(neighbours[k]);
-                const double r = distances[k];
-                if (!use[j] || !(r > 0.0) || r >= re) {
-                    continue;
-                }
-                // eq (6) per component: (u_j - u_i) (x_j - x_i)^T w / r^2
-                grad += (kernel.weight(r, re) / (r * r)) * (u[j] - u[i]) *
-                        delta(x[i], x[j]).transpose();
-            }
+            detail::forNeighboursWithin<Dim>(
+                list, i, re, use, x, delta, [&](Index j, double r, const Vector<Dim>& rij) {
+                    // eq (6) per component: (u_j - u_i) (x_j - x_i)^T w / r^2
+                    grad += (kernel.weight(r, re) / (r * r)) * (u[j] - u[i]) * rij.transpose();
+                });
             grad *= Dim / n0;
             const Tensor s = 0.5 * (grad + grad.transpose());
             result[i] = invariant == StrainInvariant::magnitude ? std::sqrt(2.0 * s.squaredNorm())
