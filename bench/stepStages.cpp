@@ -229,11 +229,18 @@ int main(int argc, char** argv) {
     try {
         std::vector<StageRow> stages;
         std::vector<SolverRow> solves;
+        // the tutorial at L/n with the --solver, if one was given
+        const auto makeCase = [&](int n, double end, const std::string& tag) {
+            const fs::path dir = mps::bench::makeDamBreakCase(tutorial, n, end, tag);
+            if (!solver.empty()) {
+                const fs::path file = dir / "system/mpsSolution.yaml";
+                mps::bench::writeText(file, withSolver(mps::bench::readText(file), solver));
+            }
+            return dir;
+        };
         if (!solver.empty()) {
             // once per process costs (hypre's MPI start for AMG: ~0.4 s) out of the first row
-            const fs::path warm = mps::bench::makeDamBreakCase(tutorial, 10, 0.001, "Warmup");
-            const fs::path file = warm / "system/mpsSolution.yaml";
-            mps::bench::writeText(file, withSolver(mps::bench::readText(file), solver));
+            const fs::path warm = makeCase(10, 0.001, "Warmup");
             runCase(warm, 10);
             fs::remove_all(warm);
         }
@@ -245,11 +252,7 @@ int main(int argc, char** argv) {
                 if (!dir.empty()) {
                     fs::remove_all(dir);
                 }
-                dir = mps::bench::makeDamBreakCase(tutorial, n, endTime, "StepStages");
-                if (!solver.empty()) {
-                    const fs::path file = dir / "system/mpsSolution.yaml";
-                    mps::bench::writeText(file, withSolver(mps::bench::readText(file), solver));
-                }
+                dir = makeCase(n, endTime, "StepStages");
                 mps::setThreadCount(threads);
                 StageRow row = runCase(dir, n);
                 row.threads = threads;

@@ -21,6 +21,11 @@ std::string firstWord(const std::string& command) {
     return word;
 }
 
+std::string afterFirstWord(const std::string& command) {
+    const std::string word = firstWord(command);
+    return command.substr(command.find(word) + word.size());
+}
+
 std::string capture(const std::filesystem::path& dir, const std::string& command, int& exitCode) {
     const std::string script = "cd " + shellQuoted(dir.string()) + " && " + command + " 2>&1";
     FILE* pipe = popen(script.c_str(), "r");

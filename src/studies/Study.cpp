@@ -160,7 +160,7 @@ Study::Study(const CaseOptions& caseOptions, const StudyOptions& options)
 
 std::string Study::commandLine(const std::string& command) const {
     const std::string app = firstWord(command);
-    const std::string rest = command.substr(command.find(app) + app.size());
+    const std::string rest = afterFirstWord(command);
     const fs::path exe = applications_ / app;
     const std::string log = "log." + fs::path(app).filename().string();
     if (app.starts_with("mps") && fs::exists(exe)) {

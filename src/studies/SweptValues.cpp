@@ -4,11 +4,11 @@
 #include "studies/CaseEdit.hpp"
 #include "studies/Shell.hpp"
 
-#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fmt/core.h>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -60,7 +60,7 @@ std::vector<CheckStep> checkSteps(const fs::path& applications,
         if (!app.starts_with("mps")) {
             continue;
         }
-        const std::string rest = command.substr(command.find(app) + app.size());
+        const std::string rest = afterFirstWord(command);
         const bool dryRun = !hasSolver || app == "mpsFoam";
         steps.push_back({app, shellQuoted((applications / app).string()) + " -case ." + rest +
                                   (dryRun ? " -dry-run" : "")});
@@ -74,6 +74,10 @@ std::vector<CheckStep> checkSteps(const fs::path& applications,
 // The application's error lines, without its name and the closing "stopped" line; locations in
 // the dictionary the sweep rewrote are dropped (its lines are the emitter's, not the user's).
 std::string errorText(const std::string& output, const std::string& editedFile) {
+    // "system/mpsSchemes.yaml:12:3" -> "system/mpsSchemes.yaml" (the file name taken literally)
+    const std::regex location(
+        std::regex_replace(editedFile, std::regex(R"([^A-Za-z0-9_/])"), R"(\$&)") +
+        ":[0-9]+(:[0-9]+)?");
     std::istringstream in(output);
     std::string line;
     std::string text;
@@ -86,24 +90,7 @@ std::string errorText(const std::string& output, const std::string& editedFile) 
         if (message.starts_with("stopped; nothing more was written")) {
             continue;
         }
-        for (auto p = message.find(editedFile + ":"); p != std::string::npos;
-             p = message.find(editedFile + ":", p + 1)) {
-            auto q = p + editedFile.size();
-            const auto skipNumber = [&](std::size_t from) {
-                auto r = from + 1;
-                while (r < message.size() && std::isdigit(static_cast<unsigned char>(message[r]))) {
-                    ++r;
-                }
-                return r > from + 1 ? r : std::string::npos;
-            };
-            const auto afterLine = skipNumber(q);
-            if (afterLine != std::string::npos && afterLine < message.size() &&
-                message[afterLine] == ':') {
-                const auto afterColumn = skipNumber(afterLine);
-                q = afterColumn != std::string::npos ? afterColumn : afterLine;
-            }
-            message.erase(p + editedFile.size(), q - p - editedFile.size());
-        }
+        message = std::regex_replace(message, location, editedFile);
         text += (text.empty() ? "" : "\n  ") + message;
     }
     if (text.empty()) {
