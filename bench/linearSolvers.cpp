@@ -160,7 +160,8 @@ void solve(benchmark::State& state, const std::string& yaml, std::size_t target)
 }
 
 // The per-solve setup of a preconditioner alone (part of the solve time): the incomplete
-// Cholesky factorisations, and for AMG the copy into hypre and BoomerAMG's hierarchy.
+// Cholesky factorisations, for AMG the copy into hypre and BoomerAMG's hierarchy, for
+// smoothedAggregation its hierarchy.
 void setup(benchmark::State& state, const std::string& name, std::size_t target) {
     Case& c = caseFor(target);
     const auto M = mps::Preconditioner::New(
@@ -210,6 +211,9 @@ int main(int argc, char** argv) {
         {"PCG(AMG)",
          "{type: PCG, preconditioner: AMG, " + controls + "}",
          {10000, 100000, 1000000}},
+        {"PCG(smoothedAggregation)",
+         "{type: PCG, preconditioner: smoothedAggregation, " + controls + "}",
+         {10000, 100000, 1000000}},
         {"cholmod", "{type: cholmod, " + controls + "}", {10000, 100000, 1000000}},
     };
     for (std::size_t target : {10000, 100000, 1000000}) {
@@ -229,7 +233,7 @@ int main(int argc, char** argv) {
                 b->Iterations(1)->Repetitions(3);
             }
         }
-        for (const std::string name : {"DIC", "IC0", "AMG"}) {
+        for (const std::string name : {"DIC", "IC0", "AMG", "smoothedAggregation"}) {
             benchmark::RegisterBenchmark(
                 fmt::format("setup/{}/N:{}", name, target).c_str(),
                 [name, target](benchmark::State& state) { setup(state, name, target); })

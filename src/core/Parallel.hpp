@@ -11,6 +11,11 @@ int threadCount();
 //- Use n threads from now on (n >= 1).
 void setThreadCount(int n);
 
+//- Inside a parallel region: this thread's number in [0, teamSize()) and the team's size (0 and
+//  1 outside one, or without OpenMP).
+int threadIndex();
+int teamSize();
+
 //- Below this many items a loop runs on one thread: the fork costs more than it saves.
 inline constexpr std::size_t parallelThreshold = 2048;
 

@@ -1,6 +1,7 @@
 #include "linearSolvers/SparseOps.hpp"
 
 #include "core/Error.hpp"
+#include "core/Parallel.hpp"
 
 #include <cmath>
 #include <fmt/core.h>
@@ -31,7 +32,9 @@ void diagonalPositions(const SparseMatrix& A, Eigen::VectorXi& positions, std::s
     const double* val = A.valuePtr();
     const int n = static_cast<int>(A.rows());
     positions.resize(n);
-    for (int i = 0; i < n; ++i) {
+    // In parallel: parallelFor rethrows the error of the lowest row, as a sequential scan would.
+    parallelFor(static_cast<std::size_t>(n), [&](std::size_t row) {
+        const int i = static_cast<int>(row);
         int diag = -1;
         for (int p = outer[i]; p < outer[i + 1]; ++p) {
             if (p > outer[i] && col[p] <= col[p - 1]) {
@@ -53,7 +56,7 @@ void diagonalPositions(const SparseMatrix& A, Eigen::VectorXi& positions, std::s
                                     solver, i, val[diag]));
         }
         positions[i] = diag;
-    }
+    });
 }
 
 } // namespace mps::sparseOps

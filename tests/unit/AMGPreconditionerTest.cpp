@@ -1,22 +1,18 @@
 #include "linearSolvers/AMGPreconditioner.hpp"
 
 #include "LinearSolverTestSupport.hpp"
-#include "PressureTestSupport.hpp"
+#include "PressureMatrixTestSupport.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "linearSolvers/HypreSession.hpp"
 #include "linearSolvers/LinearSolver.hpp"
 #include "linearSolvers/PCGSolver.hpp"
-#include "operators/ReferenceDensity.hpp"
-#include "pressure/NumberDensitySurface.hpp"
-#include "pressure/PressureMatrix.hpp"
 
 #include <Eigen/Dense>
 #include <cstdio>
 #include <gtest/gtest.h>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -24,37 +20,9 @@ using namespace mps;
 
 namespace {
 
-// The pressure matrix as a run assembles it (PressureMatrix, KF5 at re = 3.1 l0, free surface
-// by number density): an open tank of width x height fluid sites, full to the top, with two wall
-// and three dummy layers (tests/unit/PressureTestSupport.hpp). Unknowns: the fluid and walls
-// below the free surface, about (width + 4) (height + 2).
-SparseMatrix tankMatrix(int width, int height) {
-    const MpsSchemes<2> schemes = test::schemes2();
-    ParticleSet<2> set = test::tank(width, height, height);
-    const NeighbourList list = test::neighbourList(set, schemes.reLargest());
-    test::updateNumberDensity(set, list, schemes);
-    const Kernel& kernel = *schemes.kernel;
-    const double n0 = referenceDensity<2>(kernel, schemes.reNumberDensity(), test::spacing).n0;
-    std::vector<std::uint8_t> surface(set.size(), 0);
-    NumberDensitySurface<2>().mark(set, list, n0, surface);
-    const auto lap = referenceDensity<2>(kernel, schemes.reLaplacian(), test::spacing);
-    const double c = 4.0 / (lap.lambda * lap.n0 * 1000.0); // 2d / (lambda0 n0 rho)
-    PressureMatrix matrix;
-    matrix.assemble(set.kinds(), surface, list, kernel, schemes.reLaplacian(), c, 0.0);
-    return matrix.matrix();
-}
-
-Eigen::VectorXd randomVector(Eigen::Index n, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    Eigen::VectorXd v(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        v[i] = u(rng);
-    }
-    return v;
-}
-
+using mps::test::randomVector;
 using mps::test::solverFrom;
+using mps::test::tankMatrix;
 
 std::string errorOf(const std::string& yaml) {
     return mps::test::solverErrorOf(yaml);

@@ -1,0 +1,35 @@
+#pragma once
+
+#include "linearSolvers/CsrMatrix.hpp"
+
+#include <vector>
+
+namespace mps {
+
+//- An estimate of the largest eigenvalue of D^-1 A (A symmetric positive definite, D its
+//  diagonal, given as invDiagonal): the largest Ritz value of `steps` Lanczos steps from a fixed
+//  start vector, so the same bits for any thread count. A lower bound: callers widen it. work is
+//  scratch (resized to 4 A.rows values).
+double largestEigenvalueOfJacobi(const CsrView& A, const std::vector<double>& invDiagonal,
+                                 int steps, std::vector<double>& work);
+
+//- Chebyshev polynomial smoothing of A x = b with the Jacobi-scaled operator D^-1 A on the
+//  interval [upper / ratio, upper] (Adams, Brezina, Hu & Tuminaro 2003, "Parallel multigrid
+//  smoothing: polynomial versus Gauss-Seidel", J. Comput. Phys. 188; the three-term recurrence
+//  of Saad 2003, Algorithm 12.1). The error after it is q(D^-1 A) e with q the Chebyshev
+//  polynomial of `degree`, normalised to q(0) = 1: a polynomial in D^-1 A, A-self-adjoint, so
+//  the same smoother before and after the coarse correction keeps a V-cycle symmetric. Every loop
+//  is row-wise and parallel.
+struct ChebyshevSmoother {
+    double upper = 0.0; // bound of the spectrum of D^-1 A
+    double ratio = 20.0;
+    int degree = 2;
+
+    //- Smooth x in place; xIsZero: start from x = 0 instead (whatever x holds), which saves one
+    //  product. r and d are work
+    //  arrays of A.rows values; b, x, r and d must not alias.
+    void smooth(const CsrView& A, const std::vector<double>& invDiagonal, const double* b,
+                double* x, bool xIsZero, double* r, double* d) const;
+};
+
+} // namespace mps

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "linearSolvers/SparseMatrix.hpp"
+
+#include <vector>
+
+namespace mps {
+
+//- A read-only view of a matrix in compressed sparse rows (columns sorted in each row): the
+//  operand of the multigrid kernels, pointing either into an Eigen row-major matrix (the
+//  pressure matrix itself, not copied) or into a CsrMatrix of the hierarchy.
+struct CsrView {
+    const int* outer = nullptr; // rows + 1 offsets
+    const int* col = nullptr;
+    const double* val = nullptr;
+    int rows = 0;
+    int cols = 0;
+
+    static CsrView of(const SparseMatrix& A);
+};
+
+//- A matrix of the multigrid hierarchy (prolongator, restriction, coarse operator) in compressed
+//  rows, built row by row in parallel; its arrays keep their capacity from one setup to the
+//  next.
+struct CsrMatrix {
+    std::vector<int> outer;
+    std::vector<int> col;
+    std::vector<double> val;
+    int rows = 0;
+    int cols = 0;
+
+    CsrView view() const;
+    int nonZeros() const { return rows == 0 ? 0 : outer[static_cast<std::size_t>(rows)]; }
+};
+
+//- C = X Y (Gustavson's row-by-row product with a dense accumulator per thread, one pass). Each
+//  row of C is summed in the order of X's row and then Y's rows and its columns are sorted, so
+//  the result is the same bits for any thread count.
+struct ProductScratch;
+void multiply(const CsrView& X, const CsrView& Y, CsrMatrix& C, ProductScratch& scratch);
+
+//- The per-thread buffers of the product, kept by the caller so that their memory is reused from
+//  one setup to the next (fresh arrays of this size cost their page faults every time).
+struct ProductScratch {
+    struct Thread {
+        std::vector<int> mark; // the row that last saw each column
+        std::vector<double> sum;
+        std::vector<int> cols; // the thread's rows of C, one after the other
+        std::vector<double> vals;
+    };
+    std::vector<Thread> threads;
+};
+
+//- T = X^T (a counting pass over X's columns; rows of T come out sorted).
+void transpose(const CsrView& X, CsrMatrix& T);
+
+//- y = X x on raw arrays (x of X.cols, y of X.rows), in parallel over rows.
+void multiply(const CsrView& X, const double* x, double* y);
+
+} // namespace mps

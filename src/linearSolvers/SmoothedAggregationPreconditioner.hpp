@@ -1,0 +1,95 @@
+#pragma once
+
+#include "linearSolvers/Aggregation.hpp"
+#include "linearSolvers/ChebyshevSmoother.hpp"
+#include "linearSolvers/CsrMatrix.hpp"
+#include "linearSolvers/Preconditioner.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <memory>
+#include <vector>
+
+namespace mps {
+
+//- Smoothed-aggregation algebraic multigrid, one V-cycle per apply (`preconditioner:
+//  smoothedAggregation`; Vanek, Mandel & Brezina 1996): aggregates of strongly connected
+//  unknowns, the prolongator smoothed by one damped Jacobi step (Aggregation.hpp), Galerkin
+//  coarse matrices R A P with R = P^T, Chebyshev smoothing (ChebyshevSmoother.hpp), a sparse
+//  Cholesky factor on the coarsest level.
+//
+//  Ours, so it runs on the threads of the rest of the solver, where hypre's BoomerAMG (`AMG`)
+//  is serial: every stage of the cycle (products, smoothing, restriction, prolongation) and the
+//  Galerkin products of the setup are parallel row loops; the aggregation passes and the
+//  coarsest factorisation are sequential (small). The result is the same bits for any thread
+//  count (row-wise loops, deterministicSum, sequential passes in row order).
+//
+//  SPD, as CG needs: the smoother is a polynomial in D^-1 A (A-self-adjoint), the same before and
+//  after the coarse correction; R = P^T; the coarsest solve is exact; each apply starts from
+//  z = 0. Settings (key, default): `strongThreshold` 0.05 (on the MPS matrix at re = 3.1 l0 the
+//  eight nearest lattice neighbours are strong, |A_ij| / sqrt(A_ii A_jj) = 0.06-0.11, so the
+//  aggregates are about 3 x 3; docs/performance.md), `degree` 2 (Chebyshev), `coarseSize` 200
+//  (unknowns of the coarsest level), `maxLevels` 12.
+class SmoothedAggregationPreconditioner final : public Preconditioner {
+public:
+    struct Settings {
+        double strongThreshold = 0.05; // in (0, 1)
+        int degree = 2;                // Chebyshev degree (>= 1)
+        int coarseSize = 200;          // at most this many unknowns: the coarsest level (>= 1)
+        int maxLevels = 12;            // >= 1
+
+        //- From the preconditioner's coefficients (an empty dictionary: all defaults).
+        static Settings read(const Dictionary& coeffs);
+    };
+
+    explicit SmoothedAggregationPreconditioner(const Settings& settings);
+    ~SmoothedAggregationPreconditioner() override;
+
+    //- Build the hierarchy for A. Throws Error if A has a missing or non-positive diagonal or
+    //  a coarse level cannot be factored (A not positive definite).
+    void update(const SparseMatrix& A) override;
+    void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
+    std::string name() const override { return "smoothedAggregation"; }
+
+    const Settings& settings() const { return settings_; }
+    //- Levels of the last update (1 = the coarsest solve only) and its operator complexity (the
+    //  nonzeros of all levels' matrices over A's).
+    int levels() const { return static_cast<int>(levelCount_); }
+    double operatorComplexity() const;
+    //- Unknowns of level l of the last update.
+    int unknowns(int level) const;
+
+private:
+    struct Level {
+        CsrMatrix owned; // the level's matrix (coarse levels; level 0 views the caller's A)
+        CsrView A;
+        std::vector<double> diagonal;
+        std::vector<double> invDiagonal;
+        ChebyshevSmoother smoother;
+        Aggregation aggregation;
+        CsrMatrix P;
+        CsrMatrix R;
+        mutable std::vector<double> b; // right-hand side (coarse levels)
+        mutable std::vector<double> x; // correction
+        mutable std::vector<double> r;
+        mutable std::vector<double> d;
+    };
+
+    void cycle(std::size_t level, const double* b, double* x) const;
+    void factorCoarsest(const CsrView& A);
+
+    Settings settings_;
+    std::vector<Level> levels_; // kept between updates: their arrays keep their capacity
+    std::size_t levelCount_ = 0;
+    CsrMatrix filtered_;
+    CsrMatrix tentative_;
+    CsrMatrix product_; // A P
+    std::vector<double> work_;
+    ProductScratch scratch_;
+    Eigen::VectorXi diagonalPositions_;
+    using CoarseMatrix = Eigen::SparseMatrix<double>;
+    std::unique_ptr<Eigen::SimplicialLLT<CoarseMatrix>> coarsest_;
+    mutable Eigen::VectorXd coarseRhs_;
+    mutable Eigen::VectorXd coarseSolution_;
+};
+
+} // namespace mps
