@@ -79,7 +79,8 @@ double largestEigenvalueOfJacobi(const CsrView& A, const std::vector<double>& in
     return tridiagonal.eigenvalues().maxCoeff();
 }
 
-void ChebyshevSmoother::smooth(const CsrView& A, const std::vector<double>& invDiagonal,
+template <class Value>
+void ChebyshevSmoother::smooth(const BasicCsrView<Value>& A, const std::vector<double>& invDiagonal,
                                const double* b, double* x, bool xIsZero, double* r,
                                double* d) const {
     const auto n = static_cast<std::size_t>(A.rows);
@@ -127,5 +128,10 @@ void ChebyshevSmoother::smooth(const CsrView& A, const std::vector<double>& invD
         rho = rhoNext;
     }
 }
+
+template void ChebyshevSmoother::smooth(const BasicCsrView<double>&, const std::vector<double>&,
+                                        const double*, double*, bool, double*, double*) const;
+template void ChebyshevSmoother::smooth(const BasicCsrView<float>&, const std::vector<double>&,
+                                        const double*, double*, bool, double*, double*) const;
 
 } // namespace mps

@@ -28,8 +28,9 @@ struct ChebyshevSmoother {
     //- Smooth x in place; xIsZero: start from x = 0 instead (whatever x holds), which saves one
     //  product. r and d are work
     //  arrays of A.rows values; b, x, r and d must not alias.
-    void smooth(const CsrView& A, const std::vector<double>& invDiagonal, const double* b,
-                double* x, bool xIsZero, double* r, double* d) const;
+    template <class Value>
+    void smooth(const BasicCsrView<Value>& A, const std::vector<double>& invDiagonal,
+                const double* b, double* x, bool xIsZero, double* r, double* d) const;
 };
 
 } // namespace mps

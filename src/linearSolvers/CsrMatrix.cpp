@@ -7,11 +7,6 @@
 
 namespace mps {
 
-CsrView CsrView::of(const SparseMatrix& A) {
-    return {A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), static_cast<int>(A.rows()),
-            static_cast<int>(A.cols())};
-}
-
 CsrView CsrMatrix::view() const {
     return {outer.data(), col.data(), val.data(), rows, cols};
 }
@@ -99,16 +94,6 @@ void transpose(const CsrView& X, CsrMatrix& T) {
             T.val[at] = X.val[p];
         }
     }
-}
-
-void multiply(const CsrView& X, const double* x, double* y) {
-    parallelFor(static_cast<std::size_t>(X.rows), [&](std::size_t i) {
-        double s = 0.0;
-        for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {
-            s += X.val[p] * x[X.col[p]];
-        }
-        y[i] = s;
-    });
 }
 
 } // namespace mps

@@ -1,23 +1,34 @@
 #pragma once
 
+#include "core/Parallel.hpp"
 #include "linearSolvers/SparseMatrix.hpp"
 
+#include <concepts>
+#include <cstddef>
 #include <vector>
 
 namespace mps {
 
 //- A read-only view of a matrix in compressed sparse rows (columns sorted in each row): the
 //  operand of the multigrid kernels, pointing either into an Eigen row-major matrix (the
-//  pressure matrix itself, not copied) or into a CsrMatrix of the hierarchy.
-struct CsrView {
+//  pressure matrix itself, not copied) or into a CsrMatrix of the hierarchy. Value float: the
+//  single-precision copy of the finest level's values that the cycle streams (the column
+//  indices are the matrix's own).
+template <class Value>
+struct BasicCsrView {
     const int* outer = nullptr; // rows + 1 offsets
     const int* col = nullptr;
-    const double* val = nullptr;
+    const Value* val = nullptr;
     int rows = 0;
     int cols = 0;
 
-    static CsrView of(const SparseMatrix& A);
+    static BasicCsrView of(const SparseMatrix& A) requires std::same_as<Value, double> {
+        return {A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), static_cast<int>(A.rows()),
+                static_cast<int>(A.cols())};
+    }
 };
+
+using CsrView = BasicCsrView<double>;
 
 //- A matrix of the multigrid hierarchy (prolongator, restriction, coarse operator) in compressed
 //  rows, built row by row in parallel; its arrays keep their capacity from one setup to the
@@ -55,6 +66,27 @@ struct ProductScratch {
 void transpose(const CsrView& X, CsrMatrix& T);
 
 //- y = X x on raw arrays (x of X.cols, y of X.rows), in parallel over rows.
-void multiply(const CsrView& X, const double* x, double* y);
+template <class Value>
+void multiply(const BasicCsrView<Value>& X, const double* x, double* y) {
+    parallelFor(static_cast<std::size_t>(X.rows), [&](std::size_t i) {
+        double s = 0.0;
+        for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {
+            s += X.val[p] * x[X.col[p]];
+        }
+        y[i] = s;
+    });
+}
+
+//- r = b - X x, in parallel over rows.
+template <class Value>
+void residual(const BasicCsrView<Value>& X, const double* b, const double* x, double* r) {
+    parallelFor(static_cast<std::size_t>(X.rows), [&](std::size_t i) {
+        double s = b[i];
+        for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {
+            s -= X.val[p] * x[X.col[p]];
+        }
+        r[i] = s;
+    });
+}
 
 } // namespace mps

@@ -87,6 +87,14 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
             factorCoarsest(M);
             return;
         }
+        if (l == 0) {
+            fineValues_.resize(static_cast<std::size_t>(M.outer[M.rows]));
+            parallelFor(n, [&](std::size_t i) {
+                for (int p = M.outer[i]; p < M.outer[i + 1]; ++p) {
+                    fineValues_[static_cast<std::size_t>(p)] = static_cast<float>(M.val[p]);
+                }
+            });
+        }
         level.smoother.degree = settings_.degree;
         level.smoother.upper =
             boundMargin * largestEigenvalueOfJacobi(M, level.invDiagonal, lanczosSteps, work_);
@@ -141,15 +149,25 @@ void SmoothedAggregationPreconditioner::cycle(std::size_t l, const double* b, do
         }
         return;
     }
+    if (l == 0) {
+        // The finest level streams the single-precision copy of A (8 bytes an entry instead of
+        // 12): a preconditioner need not be exact, and the copy of the symmetric A is symmetric.
+        const BasicCsrView<float> fine{A.outer, A.col, fineValues_.data(), A.rows, A.cols};
+        smoothAndCorrect(level, fine, l, b, x);
+    } else {
+        smoothAndCorrect(level, A, l, b, x);
+    }
+}
+
+template <class Value>
+void SmoothedAggregationPreconditioner::smoothAndCorrect(const Level& level,
+                                                         const BasicCsrView<Value>& A,
+                                                         std::size_t l, const double* b,
+                                                         double* x) const {
+    const auto n = static_cast<std::size_t>(A.rows);
     double* r = level.r.data();
     level.smoother.smooth(A, level.invDiagonal, b, x, true, r, level.d.data());
-    parallelFor(n, [&](std::size_t i) {
-        double s = b[i];
-        for (int p = A.outer[i]; p < A.outer[i + 1]; ++p) {
-            s -= A.val[p] * x[A.col[p]];
-        }
-        r[i] = s;
-    });
+    residual(A, b, x, r);
     const Level& coarse = levels_[l + 1];
     multiply(level.R.view(), r, coarse.b.data());
     cycle(l + 1, coarse.b.data(), coarse.x.data());

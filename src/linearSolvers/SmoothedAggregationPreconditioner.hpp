@@ -75,6 +75,9 @@ private:
     };
 
     void cycle(std::size_t level, const double* b, double* x) const;
+    template <class Value>
+    void smoothAndCorrect(const Level& level, const BasicCsrView<Value>& A, std::size_t l,
+                          const double* b, double* x) const;
     void factorCoarsest(const CsrView& A);
 
     Settings settings_;
@@ -82,7 +85,8 @@ private:
     std::size_t levelCount_ = 0;
     CsrMatrix filtered_;
     CsrMatrix tentative_;
-    CsrMatrix product_; // A P
+    CsrMatrix product_;             // A P
+    std::vector<float> fineValues_; // A's values in single precision: what the finest cycle reads
     std::vector<double> work_;
     ProductScratch scratch_;
     Eigen::VectorXi diagonalPositions_;

@@ -3,19 +3,23 @@
 #include "ScratchCase.hpp"
 #include "core/Parallel.hpp"
 
+#include <string>
+
 using namespace mps;
 using mps::test::ScratchCase;
 
 namespace {
 
 // The dam break at l0 = L/40 (3200 fluid particles, above the loops' parallel threshold) to
-// 0.05 s on `threads` threads; the particles at the end.
-ParticleSet<2> runOn(int threads) {
+// 0.05 s on `threads` threads with this preconditioner; the particles at the end.
+ParticleSet<2> runOn(int threads, const std::string& preconditioner = "IC0") {
     const int before = threadCount();
     setThreadCount(threads);
     ScratchCase c(test::sourceDir() / "tutorials/damBreak");
     c.edit("system/mpsSchemes.yaml", "particleSpacing: 0.0073", "particleSpacing: 0.00365");
     c.edit("system/controlDict.yaml", "endTime: 1.0 ", "endTime: 0.05 ");
+    c.edit("system/mpsSolution.yaml", "preconditioner: IC0 ",
+           "preconditioner: " + preconditioner + " ");
     c.generate();
     EXPECT_EQ(c.solve(), 0);
     auto set = c.at(0.05);
@@ -23,11 +27,7 @@ ParticleSet<2> runOn(int threads) {
     return set;
 }
 
-} // namespace
-
-TEST(Threads, TwoThreadsGiveTheBitsOfOne) {
-    const auto one = runOn(1);
-    const auto two = runOn(2);
+void expectSameBits(const ParticleSet<2>& one, const ParticleSet<2>& two) {
     ASSERT_EQ(one.size(), two.size());
     ASSERT_GT(one.count(ParticleKind::fluid), parallelThreshold);
     std::size_t differ = 0;
@@ -37,4 +37,16 @@ TEST(Threads, TwoThreadsGiveTheBitsOfOne) {
                   one.pressure()[i] != two.pressure()[i];
     }
     EXPECT_EQ(differ, 0u) << "particles whose position, velocity or pressure differ";
+}
+
+} // namespace
+
+TEST(Threads, TwoThreadsGiveTheBitsOfOne) {
+    expectSameBits(runOn(1), runOn(2));
+}
+
+// Our multigrid runs its cycle and its Galerkin products on the threads too (hypre's AMG is
+// serial): the same bits with it.
+TEST(Threads, TwoThreadsGiveTheBitsOfOneWithSmoothedAggregation) {
+    expectSameBits(runOn(1, "smoothedAggregation"), runOn(2, "smoothedAggregation"));
 }
