@@ -24,8 +24,10 @@ double startComponent(std::size_t i) {
 
 } // namespace
 
-double largestEigenvalueOfJacobi(const CsrView& A, const std::vector<double>& invDiagonal,
-                                 int steps, std::vector<double>& work) {
+template <class Value>
+double largestEigenvalueOfJacobi(const BasicCsrView<Value>& A,
+                                 const std::vector<double>& invDiagonal, int steps,
+                                 std::vector<double>& work) {
     // Lanczos on the symmetric B = D^-1/2 A D^-1/2, which has the eigenvalues of D^-1 A (Saad
     // 2003, Algorithm 6.15); the largest Ritz value of the tridiagonal T_k is the estimate.
     const auto n = static_cast<std::size_t>(A.rows);
@@ -129,6 +131,10 @@ void ChebyshevSmoother::smooth(const BasicCsrView<Value>& A, const std::vector<d
     }
 }
 
+template double largestEigenvalueOfJacobi(const BasicCsrView<double>&, const std::vector<double>&,
+                                          int, std::vector<double>&);
+template double largestEigenvalueOfJacobi(const BasicCsrView<float>&, const std::vector<double>&,
+                                          int, std::vector<double>&);
 template void ChebyshevSmoother::smooth(const BasicCsrView<double>&, const std::vector<double>&,
                                         const double*, double*, bool, double*, double*) const;
 template void ChebyshevSmoother::smooth(const BasicCsrView<float>&, const std::vector<double>&,

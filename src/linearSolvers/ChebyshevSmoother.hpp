@@ -10,8 +10,10 @@ namespace mps {
 //  diagonal, given as invDiagonal): the largest Ritz value of `steps` Lanczos steps from a fixed
 //  start vector, so the same bits for any thread count. A lower bound: callers widen it. work is
 //  scratch (resized to 4 A.rows values).
-double largestEigenvalueOfJacobi(const CsrView& A, const std::vector<double>& invDiagonal,
-                                 int steps, std::vector<double>& work);
+template <class Value>
+double largestEigenvalueOfJacobi(const BasicCsrView<Value>& A,
+                                 const std::vector<double>& invDiagonal, int steps,
+                                 std::vector<double>& work);
 
 //- Chebyshev polynomial smoothing of A x = b with the Jacobi-scaled operator D^-1 A on the
 //  interval [upper / ratio, upper] (Adams, Brezina, Hu & Tuminaro 2003, "Parallel multigrid

@@ -97,7 +97,9 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
         }
         level.smoother.degree = settings_.degree;
         level.smoother.upper =
-            boundMargin * largestEigenvalueOfJacobi(M, level.invDiagonal, lanczosSteps, work_);
+            boundMargin *
+            (l == 0 ? largestEigenvalueOfJacobi(fineView(M), level.invDiagonal, lanczosSteps, work_)
+                    : largestEigenvalueOfJacobi(M, level.invDiagonal, lanczosSteps, work_));
         level.aggregation.prolongator(filtered_, tentative_, level.P, work_, scratch_);
         transpose(level.P.view(), level.R);
         multiply(M, level.P.view(), product_, scratch_);
@@ -106,6 +108,10 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
         }
         multiply(levels_[l].R.view(), product_.view(), levels_[l + 1].owned, scratch_);
     }
+}
+
+BasicCsrView<float> SmoothedAggregationPreconditioner::fineView(const CsrView& A) const {
+    return {A.outer, A.col, fineValues_.data(), A.rows, A.cols};
 }
 
 void SmoothedAggregationPreconditioner::factorCoarsest(const CsrView& A) {
@@ -152,8 +158,7 @@ void SmoothedAggregationPreconditioner::cycle(std::size_t l, const double* b, do
     if (l == 0) {
         // The finest level streams the single-precision copy of A (8 bytes an entry instead of
         // 12): a preconditioner need not be exact, and the copy of the symmetric A is symmetric.
-        const BasicCsrView<float> fine{A.outer, A.col, fineValues_.data(), A.rows, A.cols};
-        smoothAndCorrect(level, fine, l, b, x);
+        smoothAndCorrect(level, fineView(A), l, b, x);
     } else {
         smoothAndCorrect(level, A, l, b, x);
     }

@@ -79,6 +79,8 @@ private:
     void smoothAndCorrect(const Level& level, const BasicCsrView<Value>& A, std::size_t l,
                           const double* b, double* x) const;
     void factorCoarsest(const CsrView& A);
+    //- The finest level A with the single-precision values (after update's copy).
+    BasicCsrView<float> fineView(const CsrView& A) const;
 
     Settings settings_;
     std::vector<Level> levels_; // kept between updates: their arrays keep their capacity
