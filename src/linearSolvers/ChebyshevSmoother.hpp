@@ -24,7 +24,7 @@ double largestEigenvalueOfJacobi(const BasicCsrView<Value>& A,
 //  is row-wise and parallel.
 struct ChebyshevSmoother {
     double upper = 0.0; // bound of the spectrum of D^-1 A
-    double ratio = 20.0;
+    double ratio = 4.0; // the interval is [upper / ratio, upper] (> 1)
     int degree = 2;
 
     //- Smooth x in place; xIsZero: start from x = 0 instead (whatever x holds), which saves one

@@ -26,6 +26,8 @@ SmoothedAggregationPreconditioner::Settings::read(const Dictionary& coeffs) {
     s.strongThreshold =
         coeffs.getOrDefault("strongThreshold", s.strongThreshold, Range{0.0, 1.0, true, true});
     s.degree = coeffs.getIntOrDefault("degree", s.degree, Range::atLeast(1));
+    s.eigenvalueRatio =
+        coeffs.getOrDefault("eigenvalueRatio", s.eigenvalueRatio, Range::above(1.0));
     s.coarseSize = coeffs.getIntOrDefault("coarseSize", s.coarseSize, Range::atLeast(1));
     s.maxLevels = coeffs.getIntOrDefault("maxLevels", s.maxLevels, Range::atLeast(1));
     return s;
@@ -96,6 +98,7 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
             });
         }
         level.smoother.degree = settings_.degree;
+        level.smoother.ratio = settings_.eigenvalueRatio;
         level.smoother.upper =
             boundMargin *
             (l == 0 ? largestEigenvalueOfJacobi(fineView(M), level.invDiagonal, lanczosSteps, work_)

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace mps;
@@ -171,10 +172,11 @@ TEST_F(SmoothedAggregationTest, ChebyshevSmootherAppliesItsPolynomial) {
     EXPECT_LE(sixSteps, estimate);
     EXPECT_GT(sixSteps, 0.92 * lambdaMax);
 
-    for (const int degree : {1, 2, 3}) {
+    for (const auto& [degree, ratio] : {std::pair{1, 4.0}, {2, 4.0}, {3, 4.0}, {2, 20.0}}) {
         ChebyshevSmoother smoother;
         smoother.upper = 1.1 * lambdaMax;
         smoother.degree = degree;
+        smoother.ratio = ratio;
         const double lower = smoother.upper / smoother.ratio;
         const double sigma = (smoother.upper + lower) / (smoother.upper - lower);
         const double bound = 1.0 / std::cosh(degree * std::acosh(sigma)); // 1 / T_k(sigma)
@@ -290,14 +292,17 @@ TEST_F(SmoothedAggregationTest, DictionaryDefaultsMapFormAndBadKeys) {
     const auto& d = saOf(*byName).settings();
     EXPECT_EQ(d.strongThreshold, 0.05);
     EXPECT_EQ(d.degree, 2);
+    EXPECT_EQ(d.eigenvalueRatio, 4.0);
     EXPECT_EQ(d.coarseSize, 200);
     EXPECT_EQ(d.maxLevels, 12);
     const auto byMap =
         solverFrom("{type: PCG, preconditioner: {type: smoothedAggregation, "
-                   "strongThreshold: 0.1, degree: 3, coarseSize: 50, maxLevels: 4}}");
+                   "strongThreshold: 0.1, degree: 3, eigenvalueRatio: 10, coarseSize: 50, "
+                   "maxLevels: 4}}");
     const auto& s = saOf(*byMap).settings();
     EXPECT_EQ(s.strongThreshold, 0.1);
     EXPECT_EQ(s.degree, 3);
+    EXPECT_EQ(s.eigenvalueRatio, 10.0);
     EXPECT_EQ(s.coarseSize, 50);
     EXPECT_EQ(s.maxLevels, 4);
 
@@ -314,6 +319,7 @@ TEST_F(SmoothedAggregationTest, DictionaryDefaultsMapFormAndBadKeys) {
     expectError("strongThreshold: 1", {"preconditioner.strongThreshold", "(0, 1)"});
     expectError("degree: 0", {"preconditioner.degree", ">= 1"});
     expectError("coarseSize: 0", {"preconditioner.coarseSize", ">= 1"});
+    expectError("eigenvalueRatio: 1", {"preconditioner.eigenvalueRatio", "> 1"});
     expectError("maxLevels: 2.5", {"preconditioner.maxLevels", "2.5"});
     expectError("degre: 2", {"degre", "degree"});
 }
