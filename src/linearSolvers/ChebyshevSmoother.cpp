@@ -83,8 +83,8 @@ double largestEigenvalueOfJacobi(const BasicCsrView<Value>& A,
 
 template <class Value>
 void ChebyshevSmoother::smooth(const BasicCsrView<Value>& A, const std::vector<double>& invDiagonal,
-                               const double* b, double* x, bool xIsZero, double* r,
-                               double* d) const {
+                               const double* b, double* x, bool xIsZero, bool residualOut,
+                               double* r, double* d, double* next) const {
     const auto n = static_cast<std::size_t>(A.rows);
     const double lower = upper / ratio;
     const double theta = 0.5 * (upper + lower); // centre of the interval
@@ -95,7 +95,6 @@ void ChebyshevSmoother::smooth(const BasicCsrView<Value>& A, const std::vector<d
         parallelFor(n, [&](std::size_t i) {
             r[i] = b[i];
             d[i] = invDiagonal[i] * b[i] / theta;
-            x[i] = 0.0;
         });
     } else {
         parallelFor(n, [&](std::size_t i) {
@@ -107,12 +106,16 @@ void ChebyshevSmoother::smooth(const BasicCsrView<Value>& A, const std::vector<d
             d[i] = invDiagonal[i] * s / theta;
         });
     }
+    // Step k: x += d and r -= A d in one pass with the next direction (Saad 2003, Algorithm
+    // 12.1), written to `next` because the product still reads d; with x = 0 the first step
+    // sets x = d.
     for (int k = 0; k < degree; ++k) {
-        if (k == degree - 1) {
-            parallelFor(n, [&](std::size_t i) { x[i] += d[i]; });
+        const bool first = k == 0 && xIsZero;
+        if (k == degree - 1 && !residualOut) {
+            parallelFor(n, [&](std::size_t i) { x[i] = first ? d[i] : x[i] + d[i]; });
             break;
         }
-        // x += d and r -= A d; then the next direction (Saad 2003, Algorithm 12.1).
+        const bool last = k == degree - 1;
         const double rhoNext = 1.0 / (2.0 * sigma - rho);
         const double keep = rhoNext * rho;
         const double step = 2.0 * rhoNext / delta;
@@ -122,11 +125,12 @@ void ChebyshevSmoother::smooth(const BasicCsrView<Value>& A, const std::vector<d
                 s += A.val[p] * d[A.col[p]];
             }
             r[i] -= s;
+            x[i] = first ? d[i] : x[i] + d[i];
+            if (!last) {
+                next[i] = keep * d[i] + step * invDiagonal[i] * r[i];
+            }
         });
-        parallelFor(n, [&](std::size_t i) {
-            x[i] += d[i];
-            d[i] = keep * d[i] + step * invDiagonal[i] * r[i];
-        });
+        std::swap(d, next);
         rho = rhoNext;
     }
 }
@@ -136,8 +140,10 @@ template double largestEigenvalueOfJacobi(const BasicCsrView<double>&, const std
 template double largestEigenvalueOfJacobi(const BasicCsrView<float>&, const std::vector<double>&,
                                           int, std::vector<double>&);
 template void ChebyshevSmoother::smooth(const BasicCsrView<double>&, const std::vector<double>&,
-                                        const double*, double*, bool, double*, double*) const;
+                                        const double*, double*, bool, bool, double*, double*,
+                                        double*) const;
 template void ChebyshevSmoother::smooth(const BasicCsrView<float>&, const std::vector<double>&,
-                                        const double*, double*, bool, double*, double*) const;
+                                        const double*, double*, bool, bool, double*, double*,
+                                        double*) const;
 
 } // namespace mps

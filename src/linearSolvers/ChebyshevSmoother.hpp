@@ -28,11 +28,12 @@ struct ChebyshevSmoother {
     int degree = 2;
 
     //- Smooth x in place; xIsZero: start from x = 0 instead (whatever x holds), which saves one
-    //  product. r and d are work
-    //  arrays of A.rows values; b, x, r and d must not alias.
+    //  product; residualOut: leave b - A x in r (one product more, fused with the last update).
+    //  r, d and next are work arrays of A.rows values; b, x, r, d and next must not alias.
     template <class Value>
     void smooth(const BasicCsrView<Value>& A, const std::vector<double>& invDiagonal,
-                const double* b, double* x, bool xIsZero, double* r, double* d) const;
+                const double* b, double* x, bool xIsZero, bool residualOut, double* r, double* d,
+                double* next) const;
 };
 
 } // namespace mps

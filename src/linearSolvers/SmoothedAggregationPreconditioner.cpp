@@ -78,6 +78,7 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
         level.x.resize(n);
         level.r.resize(n);
         level.d.resize(n);
+        level.next.resize(n);
         levelCount_ = l + 1;
         const bool last = static_cast<int>(n) <= settings_.coarseSize ||
                           static_cast<int>(l) + 1 >= settings_.maxLevels;
@@ -174,8 +175,8 @@ void SmoothedAggregationPreconditioner::smoothAndCorrect(const Level& level,
                                                          double* x) const {
     const auto n = static_cast<std::size_t>(A.rows);
     double* r = level.r.data();
-    level.smoother.smooth(A, level.invDiagonal, b, x, true, r, level.d.data());
-    residual(A, b, x, r);
+    level.smoother.smooth(A, level.invDiagonal, b, x, true, true, r, level.d.data(),
+                          level.next.data());
     const Level& coarse = levels_[l + 1];
     multiply(level.R.view(), r, coarse.b.data());
     cycle(l + 1, coarse.b.data(), coarse.x.data());
@@ -188,7 +189,8 @@ void SmoothedAggregationPreconditioner::smoothAndCorrect(const Level& level,
         }
         x[i] += s;
     });
-    level.smoother.smooth(A, level.invDiagonal, b, x, false, r, level.d.data());
+    level.smoother.smooth(A, level.invDiagonal, b, x, false, false, r, level.d.data(),
+                          level.next.data());
 }
 
 double SmoothedAggregationPreconditioner::operatorComplexity() const {

@@ -73,7 +73,8 @@ private:
         mutable std::vector<double> b; // right-hand side (coarse levels)
         mutable std::vector<double> x; // correction
         mutable std::vector<double> r;
-        mutable std::vector<double> d;
+        mutable std::vector<double> d;    // the smoother's direction
+        mutable std::vector<double> next; // and the next one
     };
 
     void cycle(std::size_t level, const double* b, double* x) const;

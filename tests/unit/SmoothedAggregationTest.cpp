@@ -187,15 +187,26 @@ TEST_F(SmoothedAggregationTest, ChebyshevSmootherAppliesItsPolynomial) {
             std::vector<double> x(static_cast<std::size_t>(n), 0.0);
             std::vector<double> r(static_cast<std::size_t>(n));
             std::vector<double> dir(static_cast<std::size_t>(n));
-            smoother.smooth(CsrView::of(A), invDiagonal, b.data(), x.data(), true, r.data(),
-                            dir.data());
-            const Eigen::VectorXd error = exact - Eigen::Map<Eigen::VectorXd>(x.data(), n);
+            std::vector<double> next(static_cast<std::size_t>(n));
+            smoother.smooth(CsrView::of(A), invDiagonal, b.data(), x.data(), true, true, r.data(),
+                            dir.data(), next.data());
+            // r is the residual of the smoothed x
+            const Eigen::VectorXd smoothed = Eigen::Map<Eigen::VectorXd>(x.data(), n);
+            EXPECT_LT((Eigen::Map<Eigen::VectorXd>(r.data(), n) - (b - A * smoothed)).norm(),
+                      1e-12 * b.norm());
+            const Eigen::VectorXd error = exact - smoothed;
             const double q = error.dot(exact) / exact.squaredNorm();
             EXPECT_LT((error - q * exact).norm(), 1e-10 * exact.norm()) << "an eigenvector";
             if (lambda >= lower) {
                 EXPECT_LE(std::abs(q), bound * (1.0 + 1e-9)) << "degree " << degree;
             }
             EXPECT_LT(std::abs(q), 1.0 + 1e-12);
+            // From that x (a nonzero start, as after a coarse correction) the same polynomial
+            // again: the error becomes q^2 times the eigenvector.
+            smoother.smooth(CsrView::of(A), invDiagonal, b.data(), x.data(), false, false, r.data(),
+                            dir.data(), next.data());
+            const Eigen::VectorXd twice = exact - Eigen::Map<Eigen::VectorXd>(x.data(), n);
+            EXPECT_LT((twice - q * q * exact).norm(), 1e-10 * exact.norm());
         }
     }
 }
