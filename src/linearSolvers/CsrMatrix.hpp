@@ -5,6 +5,10 @@
 
 #include <concepts>
 #include <cstddef>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace mps {
@@ -30,13 +34,38 @@ struct BasicCsrView {
 
 using CsrView = BasicCsrView<double>;
 
+//- An allocator whose resize leaves new elements uninitialised (default-initialised, not
+//  value-initialised): the entry arrays of the hierarchy are written in full right after they are
+//  resized, and zeroing them first was a serial pass over tens of megabytes in every setup (the
+//  shared scratch products grow back from a coarse level's size to the finest one's).
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = DefaultInitAllocator<U>;
+    };
+    using std::allocator<T>::allocator;
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        std::allocator_traits<std::allocator<T>>::construct(static_cast<std::allocator<T>&>(*this),
+                                                            p, std::forward<Args>(args)...);
+    }
+};
+
+template <class T>
+using UninitialisedVector = std::vector<T, DefaultInitAllocator<T>>;
+
 //- A matrix of the multigrid hierarchy (prolongator, restriction, coarse operator) in compressed
 //  rows, built row by row in parallel; its arrays keep their capacity from one setup to the
 //  next.
 struct CsrMatrix {
     std::vector<int> outer;
-    std::vector<int> col;
-    std::vector<double> val;
+    UninitialisedVector<int> col;
+    UninitialisedVector<double> val;
     int rows = 0;
     int cols = 0;
 
