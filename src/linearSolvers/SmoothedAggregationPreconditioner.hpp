@@ -47,7 +47,9 @@ public:
     ~SmoothedAggregationPreconditioner() override;
 
     //- Build the hierarchy for A. Throws Error if A has a missing or non-positive diagonal or
-    //  a coarse level cannot be factored (A not positive definite).
+    //  a coarse level cannot be factored (A not positive definite). The finest level reads A's
+    //  index arrays in place (not copied), so A must stay alive and unchanged until the applies
+    //  for it are done (PCG updates and applies within one solve).
     void update(const SparseMatrix& A) override;
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
     std::string name() const override { return "smoothedAggregation"; }

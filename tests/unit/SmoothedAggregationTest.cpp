@@ -335,6 +335,27 @@ TEST_F(SmoothedAggregationTest, DictionaryDefaultsMapFormAndBadKeys) {
     expectError("degre: 2", {"degre", "degree"});
 }
 
+// A system at or below coarseSize is one level, solved exactly: PCG converges in one iteration
+// (a 1 x 1 system too).
+TEST_F(SmoothedAggregationTest, SmallSystemIsOneExactLevel) {
+    const SparseMatrix A = tankMatrix(6, 4);
+    ASSERT_LT(A.rows(), 200);
+    const Eigen::VectorXd b = randomVector(A.rows(), 4);
+    const auto solver = solverFrom("{type: PCG, preconditioner: smoothedAggregation}");
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const SolverPerformance perf = solver->solve(A, b, x);
+    EXPECT_EQ(saOf(*solver).levels(), 1);
+    EXPECT_TRUE(perf.converged);
+    EXPECT_EQ(perf.iterations, 1);
+
+    SparseMatrix one(1, 1);
+    one.insert(0, 0) = 2.0;
+    one.makeCompressed();
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(1);
+    EXPECT_TRUE(solver->solve(one, Eigen::VectorXd::Constant(1, 3.0), y).converged);
+    EXPECT_DOUBLE_EQ(y[0], 1.5);
+}
+
 // A broken matrix is an Error before any level is built; so is an apply without an update.
 TEST_F(SmoothedAggregationTest, BadMatrixAndApplyBeforeUpdateAreErrors) {
     SmoothedAggregationPreconditioner M(SmoothedAggregationPreconditioner::Settings{});
