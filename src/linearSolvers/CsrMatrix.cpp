@@ -27,35 +27,52 @@ void multiply(const CsrView& X, const CsrView& Y, CsrMatrix& C, ProductScratch& 
         const int begin = static_cast<int>(static_cast<long long>(rows) * t / team);
         const int end = static_cast<int>(static_cast<long long>(rows) * (t + 1) / team);
         ProductScratch::Thread& own = scratch.threads[static_cast<std::size_t>(t)];
-        std::vector<int>& mark = own.mark;
-        std::vector<double>& sum = own.sum;
-        std::vector<int>& cols = own.cols;
-        std::vector<double>& vals = own.vals;
-        mark.assign(static_cast<std::size_t>(Y.cols), -1);
-        sum.resize(static_cast<std::size_t>(Y.cols));
-        cols.clear();
-        vals.clear();
+        own.mark.assign(static_cast<std::size_t>(Y.cols), -1);
+        own.sum.resize(static_cast<std::size_t>(Y.cols));
+        own.cols.clear();
+        own.vals.clear();
+        // Local copies of every pointer: the stores below could alias the views' members, and
+        // reloading them in the inner loop cost a third of its time.
+        int* const mark = own.mark.data();
+        double* const sum = own.sum.data();
+        const int* const xOuter = X.outer;
+        const int* const xCol = X.col;
+        const double* const xVal = X.val;
+        const int* const yOuter = Y.outer;
+        const int* const yCol = Y.col;
+        const double* const yVal = Y.val;
         for (int i = begin; i < end; ++i) {
-            const std::size_t first = cols.size();
-            for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {
-                const int k = X.col[p];
-                const double a = X.val[p];
-                for (int q = Y.outer[k]; q < Y.outer[k + 1]; ++q) {
-                    const auto c = static_cast<std::size_t>(Y.col[q]);
+            int bound = 0; // the row's length if no two products shared a column
+            for (int p = xOuter[i]; p < xOuter[i + 1]; ++p) {
+                bound += yOuter[xCol[p] + 1] - yOuter[xCol[p]];
+            }
+            const std::size_t first = own.cols.size();
+            own.cols.resize(first + static_cast<std::size_t>(bound)); // no zeroing (uninitialised)
+            int* const row = own.cols.data() + first;
+            int length = 0;
+            for (int p = xOuter[i]; p < xOuter[i + 1]; ++p) {
+                const int k = xCol[p];
+                const double a = xVal[p];
+                for (int q = yOuter[k]; q < yOuter[k + 1]; ++q) {
+                    const int c = yCol[q];
+                    const double v = a * yVal[q];
                     if (mark[c] != i) {
                         mark[c] = i;
-                        sum[c] = a * Y.val[q];
-                        cols.push_back(Y.col[q]);
+                        sum[c] = v;
+                        row[length++] = c;
                     } else {
-                        sum[c] += a * Y.val[q];
+                        sum[c] += v;
                     }
                 }
             }
-            std::sort(cols.begin() + static_cast<std::ptrdiff_t>(first), cols.end());
-            for (std::size_t k = first; k < cols.size(); ++k) {
-                vals.push_back(sum[static_cast<std::size_t>(cols[k])]);
+            own.cols.resize(first + static_cast<std::size_t>(length));
+            std::sort(row, row + length);
+            own.vals.resize(first + static_cast<std::size_t>(length));
+            double* const values = own.vals.data() + first;
+            for (int k = 0; k < length; ++k) {
+                values[k] = sum[row[k]];
             }
-            C.outer[static_cast<std::size_t>(i) + 1] = static_cast<int>(cols.size() - first);
+            C.outer[static_cast<std::size_t>(i) + 1] = length;
         }
 #pragma omp barrier
 #pragma omp single
@@ -68,8 +85,8 @@ void multiply(const CsrView& X, const CsrView& Y, CsrMatrix& C, ProductScratch& 
             C.val.resize(nonZeros);
         }
         const auto offset = static_cast<std::ptrdiff_t>(C.outer[static_cast<std::size_t>(begin)]);
-        std::copy(cols.begin(), cols.end(), C.col.begin() + offset);
-        std::copy(vals.begin(), vals.end(), C.val.begin() + offset);
+        std::copy(own.cols.begin(), own.cols.end(), C.col.begin() + offset);
+        std::copy(own.vals.begin(), own.vals.end(), C.val.begin() + offset);
     }
 }
 

@@ -85,8 +85,8 @@ struct ProductScratch {
     struct Thread {
         std::vector<int> mark; // the row that last saw each column
         std::vector<double> sum;
-        std::vector<int> cols; // the thread's rows of C, one after the other
-        std::vector<double> vals;
+        UninitialisedVector<int> cols; // the thread's rows of C, one after the other
+        UninitialisedVector<double> vals;
     };
     std::vector<Thread> threads;
 };

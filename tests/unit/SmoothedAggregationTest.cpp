@@ -136,6 +136,9 @@ TEST_F(SmoothedAggregationTest, AggregatesCoverTheUnknownsAndTheProlongatorKeeps
     aggregation.prolongator(filtered, tentative, P, work, scratch);
     ASSERT_EQ(P.rows, A.rows());
     ASSERT_EQ(P.cols, aggregation.aggregates);
+    std::printf("    prolongator: %.1f entries per row (A: %.1f, A_F: %.1f)\n",
+                double(P.nonZeros()) / P.rows, double(A.nonZeros()) / A.rows(),
+                double(filtered.nonZeros()) / filtered.rows);
     const Eigen::VectorXd constant = denseOf(P).rowwise().sum();
     int interior = 0;
     for (Eigen::Index i = 0; i < A.rows(); ++i) {
