@@ -11,7 +11,8 @@
 // modes, slow for every iterative method, and rough ones), tolerance 1e-8 on
 // ||b - A x|| / ||b||. The time includes the per-solve setup (IC0/DIC factorisation, the AMG
 // hierarchy, CHOLMOD's analysis and factorisation), which a run pays every step because the
-// matrix changes.
+// matrix changes; it leaves out the first touch of a new solver's memory (one untimed solve
+// first), which a run pays once.
 //
 // Counters: solverIterations, finalResidual, converged, unknowns, nnz/row, and
 // ns/(unknown*iteration) (the console appends "s" to it: Google Benchmark's unit for inverted
@@ -127,19 +128,25 @@ Case& caseFor(std::size_t target) {
 // to step: the first solve also pays the first touch of the work arrays (about 0.9 s for IC0's
 // factor at 10^6 on the benchmark machine against 0.3 s for a factorisation in place), the
 // later repetitions do not.
-mps::LinearSolver& solverFor(const std::string& yaml, std::size_t target) {
+// The solver of this dictionary at this size, made once. A new solver's first solve is run here,
+// untimed: it touches the preconditioner's memory for the first time (page faults over hundreds
+// of MB at 10^6), which a run pays once, not every step; with one timed solve at 10^6 it would
+// otherwise be in the figure.
+mps::LinearSolver& solverFor(const std::string& yaml, std::size_t target, const Case& c) {
     static std::map<std::pair<std::string, std::size_t>, std::unique_ptr<mps::LinearSolver>>
         solvers;
     auto& s = solvers[{yaml, target}];
     if (!s) {
         s = mps::LinearSolver::New(mps::Dictionary::fromString(yaml, "bench"));
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(c.b.size());
+        s->solve(c.A, c.b, x);
     }
     return *s;
 }
 
 void solve(benchmark::State& state, const std::string& yaml, std::size_t target) {
     Case& c = caseFor(target);
-    mps::LinearSolver* solver = &solverFor(yaml, target);
+    mps::LinearSolver* solver = &solverFor(yaml, target, c);
     Eigen::VectorXd x(c.b.size());
     mps::SolverPerformance perf;
     for (auto _ : state) {
