@@ -24,8 +24,9 @@ namespace mps {
 //  count (row-wise loops, deterministicSum, sequential passes in row order).
 //
 //  SPD, as CG needs: the smoother is a polynomial in D^-1 A (A-self-adjoint), the same before and
-//  after the coarse correction; R = P^T; the coarsest solve is exact; each apply starts from
-//  z = 0. Settings (key, default): `strongThreshold` 0.05 (on the MPS matrix at re = 3.1 l0 the
+//  after the coarse correction (on the finest level A is its single-precision copy, which is
+//  symmetric as A is); R = P^T; the coarsest solve is exact; each apply starts from z = 0.
+//  Settings (key, default): `strongThreshold` 0.05 (on the MPS matrix at re = 3.1 l0 the
 //  eight nearest lattice neighbours are strong, |A_ij| / sqrt(A_ii A_jj) = 0.06-0.11, so the
 //  aggregates are about 3 x 3; docs/numerics.md), `degree` 2 (Chebyshev), `eigenvalueRatio` 4
 //  (the Chebyshev interval [lambda_max / 4, lambda_max]: 8 iterations at 1e5 unknowns against 12
