@@ -8,13 +8,6 @@
 
 namespace mps {
 
-namespace {
-
-// Lanczos steps for omega (ChebyshevSmoother.hpp): within a few per cent on the MPS matrices.
-constexpr int lanczosSteps = 6;
-
-} // namespace
-
 void Aggregation::build(const CsrView& A, const std::vector<double>& diagonal, double threshold,
                         CsrMatrix& filtered) {
     const auto n = static_cast<std::size_t>(A.rows);
@@ -126,16 +119,11 @@ void Aggregation::build(const CsrView& A, const std::vector<double>& diagonal, d
 void Aggregation::prolongator(CsrMatrix& filtered, CsrMatrix& tentative, CsrMatrix& P,
                               std::vector<double>& work, ProductScratch& scratch) const {
     const auto n = static_cast<std::size_t>(filtered.rows);
-    std::vector<double> invDiagonal(n);
-    parallelFor(n, [&](std::size_t i) {
-        for (int p = filtered.outer[i]; p < filtered.outer[i + 1]; ++p) {
-            if (filtered.col[static_cast<std::size_t>(p)] == static_cast<int>(i)) {
-                invDiagonal[i] = 1.0 / filtered.val[static_cast<std::size_t>(p)];
-            }
-        }
-    });
+    std::vector<double> invDiagonal;
+    diagonalOf(filtered.view(), invDiagonal); // positive: build() keeps A_F's diagonal so
+    parallelFor(n, [&](std::size_t i) { invDiagonal[i] = 1.0 / invDiagonal[i]; });
     const double lambda =
-        largestEigenvalueOfJacobi(filtered.view(), invDiagonal, lanczosSteps, work);
+        largestEigenvalueOfJacobi(filtered.view(), invDiagonal, lanczosBoundSteps, work);
     const double omega = 4.0 / (3.0 * lambda); // Vanek, Mandel & Brezina 1996, eq (3.4)
 
     // A_F becomes the smoother S = I - omega D_F^-1 A_F, in place.

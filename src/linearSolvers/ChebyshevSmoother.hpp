@@ -10,6 +10,10 @@ namespace mps {
 //  diagonal, given as invDiagonal): the largest Ritz value of `steps` Lanczos steps from a fixed
 //  start vector, so the same bits for any thread count. A lower bound: callers widen it. work is
 //  scratch (resized to 4 A.rows values).
+//- The steps the multigrid takes for its bounds: the estimate is 5-8% low after six on the MPS
+//  matrices (tested), which the callers' margins cover.
+inline constexpr int lanczosBoundSteps = 6;
+
 template <class Value>
 double largestEigenvalueOfJacobi(const BasicCsrView<Value>& A,
                                  const std::vector<double>& invDiagonal, int steps,

@@ -90,6 +90,19 @@ void multiply(const CsrView& X, const CsrView& Y, CsrMatrix& C, ProductScratch& 
     }
 }
 
+void diagonalOf(const CsrView& X, std::vector<double>& diagonal) {
+    diagonal.resize(static_cast<std::size_t>(X.rows));
+    parallelFor(diagonal.size(), [&](std::size_t i) {
+        double a = 0.0;
+        for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {
+            if (X.col[p] == static_cast<int>(i)) {
+                a = X.val[p];
+            }
+        }
+        diagonal[i] = a;
+    });
+}
+
 void transpose(const CsrView& X, CsrMatrix& T) {
     T.rows = X.cols;
     T.cols = X.rows;

@@ -106,16 +106,18 @@ void multiply(const BasicCsrView<Value>& X, const double* x, double* y) {
     });
 }
 
-//- r = b - X x, in parallel over rows.
-template <class Value>
-void residual(const BasicCsrView<Value>& X, const double* b, const double* x, double* r) {
+//- y += X x, in parallel over rows.
+inline void multiplyAdd(const CsrView& X, const double* x, double* y) {
     parallelFor(static_cast<std::size_t>(X.rows), [&](std::size_t i) {
-        double s = b[i];
+        double s = 0.0;
         for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {
-            s -= X.val[p] * x[X.col[p]];
+            s += X.val[p] * x[X.col[p]];
         }
-        r[i] = s;
+        y[i] += s;
     });
 }
+
+//- X's diagonal (0 where a row has no diagonal entry), in parallel over rows.
+void diagonalOf(const CsrView& X, std::vector<double>& diagonal);
 
 } // namespace mps

@@ -10,9 +10,8 @@ namespace mps {
 
 namespace {
 
-// Lanczos steps for the Chebyshev bound, and the widening of their estimate (a lower bound of the
-// largest eigenvalue, 5-7% low after six steps on the MPS matrices) to an upper one.
-constexpr int lanczosSteps = 6;
+// The widening of the Lanczos estimate for the Chebyshev bound (a lower bound of the largest
+// eigenvalue, 5-8% low after lanczosBoundSteps steps on the MPS matrices) to an upper one.
 constexpr double boundMargin = 1.1;
 // A level that aggregates fewer rows than this into each coarse unknown ends the hierarchy: its
 // coarse level would cost about as much as itself.
@@ -50,20 +49,17 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
         level.A = l == 0 ? CsrView::of(A) : level.owned.view();
         const CsrView& M = level.A;
         const auto n = static_cast<std::size_t>(M.rows);
-        level.diagonal.resize(n);
+        if (l == 0) { // the positions diagonalPositions found (and checked)
+            level.diagonal.resize(n);
+            parallelFor(n, [&](std::size_t i) {
+                level.diagonal[i] = M.val[diagonalPositions_[static_cast<Eigen::Index>(i)]];
+            });
+        } else {
+            diagonalOf(M, level.diagonal);
+        }
         level.invDiagonal.resize(n);
         parallelFor(n, [&](std::size_t i) {
-            double a = 0.0;
-            if (l == 0) {
-                a = M.val[diagonalPositions_[static_cast<Eigen::Index>(i)]];
-            } else {
-                for (int p = M.outer[i]; p < M.outer[i + 1]; ++p) {
-                    if (M.col[p] == static_cast<int>(i)) {
-                        a = M.val[p];
-                    }
-                }
-            }
-            level.diagonal[i] = a;
+            const double a = level.diagonal[i];
             level.invDiagonal[i] = a > 0.0 ? 1.0 / a : 0.0;
         });
         for (std::size_t i = 0; i < n; ++i) {
@@ -102,8 +98,9 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
         level.smoother.ratio = settings_.eigenvalueRatio;
         level.smoother.upper =
             boundMargin *
-            (l == 0 ? largestEigenvalueOfJacobi(fineView(M), level.invDiagonal, lanczosSteps, work_)
-                    : largestEigenvalueOfJacobi(M, level.invDiagonal, lanczosSteps, work_));
+            (l == 0 ? largestEigenvalueOfJacobi(fineView(M), level.invDiagonal, lanczosBoundSteps,
+                                                work_)
+                    : largestEigenvalueOfJacobi(M, level.invDiagonal, lanczosBoundSteps, work_));
         level.aggregation.prolongator(filtered_, tentative_, level.P, work_, scratch_);
         transpose(level.P.view(), level.R);
         multiply(M, level.P.view(), product_, scratch_);
@@ -173,22 +170,13 @@ void SmoothedAggregationPreconditioner::smoothAndCorrect(const Level& level,
                                                          const BasicCsrView<Value>& A,
                                                          std::size_t l, const double* b,
                                                          double* x) const {
-    const auto n = static_cast<std::size_t>(A.rows);
     double* r = level.r.data();
     level.smoother.smooth(A, level.invDiagonal, b, x, true, true, r, level.d.data(),
                           level.next.data());
     const Level& coarse = levels_[l + 1];
     multiply(level.R.view(), r, coarse.b.data());
     cycle(l + 1, coarse.b.data(), coarse.x.data());
-    const CsrView P = level.P.view();
-    const double* xc = coarse.x.data();
-    parallelFor(n, [&](std::size_t i) {
-        double s = 0.0;
-        for (int p = P.outer[i]; p < P.outer[i + 1]; ++p) {
-            s += P.val[p] * xc[P.col[p]];
-        }
-        x[i] += s;
-    });
+    multiplyAdd(level.P.view(), coarse.x.data(), x); // x += P x_c
     level.smoother.smooth(A, level.invDiagonal, b, x, false, false, r, level.d.data(),
                           level.next.data());
 }
