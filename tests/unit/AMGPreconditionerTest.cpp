@@ -4,7 +4,6 @@
 #include "PressureMatrixTestSupport.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
-#include "core/Log.hpp"
 #include "linearSolvers/HypreSession.hpp"
 #include "linearSolvers/LinearSolver.hpp"
 #include "linearSolvers/PCGSolver.hpp"
@@ -47,11 +46,7 @@ const std::vector<std::string> variants{
     "{type: AMG, interpolation: extendedI, strongThreshold: 0.25}", // hypre's own defaults
 };
 
-class AMGPreconditionerTest : public ::testing::Test {
-protected:
-    void SetUp() override { Log::setQuiet(true); }
-    void TearDown() override { Log::setQuiet(false); }
-};
+class AMGPreconditionerTest : public mps::test::QuietLogTest {};
 
 } // namespace
 

@@ -3,7 +3,6 @@
 #include "LinearSolverTestSupport.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
-#include "core/Log.hpp"
 #include "linearSolvers/DICPreconditioner.hpp"
 #include "linearSolvers/IC0Preconditioner.hpp"
 #include "linearSolvers/PCGSolver.hpp"
@@ -130,11 +129,7 @@ std::string errorOf(const std::string& yaml) {
     return mps::test::solverErrorOf(yaml);
 }
 
-class LinearSolverTest : public ::testing::Test {
-protected:
-    void SetUp() override { Log::setQuiet(true); }
-    void TearDown() override { Log::setQuiet(false); }
-};
+class LinearSolverTest : public mps::test::QuietLogTest {};
 
 } // namespace
 

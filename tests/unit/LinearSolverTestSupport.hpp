@@ -2,14 +2,23 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
+#include "core/Log.hpp"
 #include "linearSolvers/LinearSolver.hpp"
 #include "linearSolvers/Preconditioner.hpp"
 
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
 #include <memory>
 #include <string>
 
 namespace mps::test {
+
+//- The fixture of the solver tests: the log is quiet while a test runs (solvers log every solve).
+class QuietLogTest : public ::testing::Test {
+protected:
+    void SetUp() override { Log::setQuiet(true); }
+    void TearDown() override { Log::setQuiet(false); }
+};
 
 //- A linear solver from its dictionary, e.g. "{type: PCG, preconditioner: AMG}"; unknown keys
 //  are an error, as in a case.

@@ -2,7 +2,6 @@
 #include "PressureMatrixTestSupport.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
-#include "core/Log.hpp"
 #include "core/Parallel.hpp"
 #include "linearSolvers/Aggregation.hpp"
 #include "linearSolvers/ChebyshevSmoother.hpp"
@@ -65,11 +64,7 @@ Eigen::MatrixXd denseOf(const CsrMatrix& M) {
     return D;
 }
 
-class SmoothedAggregationTest : public ::testing::Test {
-protected:
-    void SetUp() override { Log::setQuiet(true); }
-    void TearDown() override { Log::setQuiet(false); }
-};
+class SmoothedAggregationTest : public mps::test::QuietLogTest {};
 
 } // namespace
 
