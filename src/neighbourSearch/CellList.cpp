@@ -37,9 +37,12 @@ std::string formatPoint(const Vector<Dim>& p) {
 
 template <int Dim>
 CellList<Dim>::CellList(double minCellSize, double maxCellsPerParticle,
-                        const Periodicity& periodicity)
-    : maxCellsPerParticle_(maxCellsPerParticle), cellSize_(minCellSize * (1.0 + sizeMargin)),
-      periodicity_(periodicity) {
+                        const Periodicity& periodicity, int reach)
+    : maxCellsPerParticle_(maxCellsPerParticle), reach_(reach),
+      cellSize_(minCellSize / reach * (1.0 + sizeMargin)), periodicity_(periodicity) {
+    if (reach < 1 || reach > maxReach) {
+        throw Error(fmt::format("neighbour search: the cell reach must be 1 or 2, got {}", reach));
+    }
     if (!(std::isfinite(minCellSize) && minCellSize > 0.0)) {
         throw Error(fmt::format("neighbour search: the cell size must be positive and finite, "
                                 "got {}",
@@ -167,7 +170,10 @@ void CellList<Dim>::bin(std::span<const Vector<Dim>> x) {
     for (int d = 0; d < Dim; ++d) {
         gridCells *= static_cast<double>(axisCells_[d]);
     }
-    dense_ = gridCells <= std::max(minDenseCells, maxCellsPerParticle_ * static_cast<double>(n));
+    // maxCellsPerParticle counts cells of the requested size: reach^Dim of ours each.
+    const double cellsPerRequested = std::pow(static_cast<double>(reach_), Dim);
+    dense_ = gridCells <= std::max(minDenseCells, maxCellsPerParticle_ * cellsPerRequested *
+                                                      static_cast<double>(n));
     if (dense_) {
         sortDense(static_cast<std::size_t>(gridCells));
     } else {
@@ -234,57 +240,94 @@ void CellList<Dim>::sortSparse() {
 }
 
 template <int Dim>
-int CellList<Dim>::adjacentCells(int d, std::int32_t c, std::array<std::int32_t, 3>& out) const {
+int CellList<Dim>::adjacentCells(int d, std::int32_t c,
+                                 std::array<std::int32_t, maxRowCells>& out) const {
     const std::int32_t n = axisCells_[d];
     int count = 0;
     if (!periodicity_.along(d)) {
-        for (std::int32_t cd = c - 1; cd <= c + 1; ++cd) {
-            if (cd >= 0 && cd < n) {
-                out[static_cast<std::size_t>(count++)] = cd;
-            }
+        for (std::int32_t cd = std::max(c - reach_, 0); cd <= std::min(c + reach_, n - 1); ++cd) {
+            out[static_cast<std::size_t>(count++)] = cd;
         }
         return count;
     }
-    if (n < 3) { // c-1 and c+1 are the same cell, or c itself: each cell once
+    if (n < 2 * reach_ + 1) { // c-reach and c+reach would meet: each cell once
         for (std::int32_t cd = 0; cd < n; ++cd) {
             out[static_cast<std::size_t>(count++)] = cd;
         }
         return count;
     }
-    out = {(c + n - 1) % n, c, (c + 1) % n};
-    return 3;
+    for (std::int32_t cd = c - reach_; cd <= c + reach_; ++cd) {
+        out[static_cast<std::size_t>(count++)] = (cd + n) % n;
+    }
+    return count;
 }
 
 template <int Dim>
 int CellList<Dim>::axis0Spans(std::int32_t c,
                               std::array<std::array<std::int32_t, 2>, 2>& out) const {
     const std::int32_t n = axisCells_[0];
+    const std::int32_t lo = c - reach_;
+    const std::int32_t hi = c + reach_;
     if (!periodicity_.along(0)) {
-        out[0] = {std::max(c - 1, 0), std::min(c + 1, n - 1)};
+        out[0] = {std::max(lo, 0), std::min(hi, n - 1)};
         return 1;
     }
-    if (n <= 3) {
+    if (n <= 2 * reach_ + 1) {
         out[0] = {0, n - 1};
         return 1;
     }
-    if (c == 0) {
-        out[0] = {0, 1};
-        out[1] = {n - 1, n - 1};
+    if (lo < 0) { // wraps below 0: [0, hi] and the end of the period
+        out[0] = {0, hi};
+        out[1] = {lo + n, n - 1};
         return 2;
     }
-    if (c == n - 1) {
-        out[0] = {0, 0};
-        out[1] = {n - 2, n - 1};
+    if (hi >= n) { // wraps past the end: the start of the period and [lo, n - 1]
+        out[0] = {0, hi - n};
+        out[1] = {lo, n - 1};
         return 2;
     }
-    out[0] = {c - 1, c + 1};
+    out[0] = {lo, hi};
     return 1;
+}
+
+template <int Dim>
+int CellList<Dim>::denseRanges(const Coord& c, Ranges& out) const {
+    // The general path below, specialised: rows are strides of the flat index, no wrapping.
+    const auto lo = [&](int d) { return std::max(c[d] - reach_, 0); };
+    const auto hi = [&](int d) { return std::min(c[d] + reach_, axisCells_[d] - 1); };
+    const auto n0 = static_cast<std::size_t>(axisCells_[0]);
+    const auto first0 = static_cast<std::size_t>(lo(0));
+    const auto last0 = static_cast<std::size_t>(hi(0));
+    int count = 0;
+    const auto addRow = [&](std::size_t rowStart) {
+        const auto begin = static_cast<std::size_t>(cellStart_[rowStart + first0]);
+        const auto end = static_cast<std::size_t>(cellStart_[rowStart + last0 + 1]);
+        if (begin < end) {
+            out[static_cast<std::size_t>(count++)] = {begin, end};
+        }
+    };
+    if constexpr (Dim == 2) {
+        for (std::int32_t c1 = lo(1); c1 <= hi(1); ++c1) {
+            addRow(static_cast<std::size_t>(c1) * n0);
+        }
+    } else {
+        const auto n1 = static_cast<std::size_t>(axisCells_[1]);
+        for (std::int32_t c2 = lo(2); c2 <= hi(2); ++c2) {
+            for (std::int32_t c1 = lo(1); c1 <= hi(1); ++c1) {
+                addRow((static_cast<std::size_t>(c2) * n1 + static_cast<std::size_t>(c1)) * n0);
+            }
+        }
+    }
+    return count;
 }
 
 template <int Dim>
 int CellList<Dim>::neighbourRanges(std::size_t i, Ranges& out) const {
     const Coord& c = coords_[i];
-    std::array<std::array<std::int32_t, 3>, Dim> around{};
+    if (dense_ && !periodicity_.any()) {
+        return denseRanges(c, out);
+    }
+    std::array<std::array<std::int32_t, maxRowCells>, Dim> around{};
     std::array<int, Dim> aroundCount{};
     int rows = 1;
     for (int d = 1; d < Dim; ++d) {

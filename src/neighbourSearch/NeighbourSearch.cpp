@@ -85,7 +85,8 @@ void sortRow(Index* ids, double* dist, std::size_t len,
 template <int Dim>
 NeighbourSearch<Dim>::NeighbourSearch(double radius, double maxCellsPerParticle,
                                       const Periodicity& periodicity)
-    : radius_(checkedRadius(radius)), cells_(radius, maxCellsPerParticle, periodicity) {
+    : radius_(checkedRadius(radius)),
+      cells_(radius, maxCellsPerParticle, periodicity, CellList<Dim>::maxReach) {
     checkPeriods(periodicity, radius_);
 }
 

@@ -31,8 +31,10 @@ namespace mps {
 template <int Dim>
 class NeighbourSearch {
 public:
-    //- Cells are radius wide (times 1 + CellList::sizeMargin). maxCellsPerParticle bounds the
-    //  memory of the dense grid (see CellList).
+    //- Cells are half the radius wide (times 1 + CellList::sizeMargin; reach 2): a particle's
+    //  candidates cover 2.5 radii square instead of 3 (in 2D 60 instead of 86 at re = 3.1 l0),
+    //  for 5 index lookups a row instead of 3. maxCellsPerParticle bounds the memory of the
+    //  dense grid (see CellList).
     explicit NeighbourSearch(double radius, double maxCellsPerParticle = 8.0,
                              const Periodicity& periodicity = Periodicity::none());
     NeighbourSearch(double radius, const Periodicity& periodicity)

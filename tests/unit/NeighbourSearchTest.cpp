@@ -237,7 +237,7 @@ TEST(NeighbourSearch, PointsOnCellBorders) {
     // sits on a cell border up to one rounding of (x - origin)/size.
     const double radius = 0.7;
     const double cell = NeighbourSearch<2>(radius).cells().cellSize();
-    ASSERT_GE(cell, radius);
+    ASSERT_GE(cell * NeighbourSearch<2>(radius).cells().reach(), radius);
     for (double spacing : {cell, cell / 2}) {
         const auto x2 = lattice<2>(14, spacing, Vector<2>(3.0, -1.0));
         expectMatchesBruteForce<2>(buildList<2>(x2, radius), x2, radius);
