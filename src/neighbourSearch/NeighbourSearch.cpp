@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <fmt/core.h>
 
@@ -92,13 +93,33 @@ NeighbourSearch<Dim>::NeighbourSearch(double radius, double maxCellsPerParticle,
 
 template <int Dim>
 template <bool Periodic>
-std::size_t NeighbourSearch<Dim>::countRow(std::size_t i, double radius2) const {
+std::size_t NeighbourSearch<Dim>::countRow(std::size_t i, double radius2, AcceptMask& mask) const {
     const auto xs = cells_.sortedPositions();
-    const Vector<Dim>& xi = xs[static_cast<std::size_t>(cells_.slotOf()[i])];
+    const auto self = static_cast<std::size_t>(cells_.slotOf()[i]);
+    const Vector<Dim>& xi = xs[self];
     const Periodicity& periodic = cells_.periodicity();
     typename CellList<Dim>::Ranges ranges;
     const int m = cells_.neighbourRanges(i, ranges);
+    std::size_t candidates = 0;
+    for (int r = 0; r < m; ++r) {
+        candidates += ranges[r].end - ranges[r].begin;
+    }
+    mask.word.fill(0);
+    mask.complete = candidates <= AcceptMask::bits;
     std::size_t count = 0;
+    if (mask.complete) {
+        std::size_t position = 0; // of the candidate in the row's runs
+        for (int r = 0; r < m; ++r) {
+            for (std::size_t k = ranges[r].begin; k < ranges[r].end; ++k, ++position) {
+                const double d2 =
+                    squaredLength<Dim>(periodic.displacement<Periodic, Dim>(xi, xs[k]));
+                const auto accept = static_cast<std::uint64_t>((d2 < radius2) & (k != self));
+                mask.word[position / 64] |= accept << (position % 64);
+                count += accept;
+            }
+        }
+        return count;
+    }
     for (int r = 0; r < m; ++r) {
         for (std::size_t k = ranges[r].begin; k < ranges[r].end; ++k) {
             count += squaredLength<Dim>(periodic.displacement<Periodic, Dim>(xi, xs[k])) < radius2;
@@ -110,7 +131,8 @@ std::size_t NeighbourSearch<Dim>::countRow(std::size_t i, double radius2) const 
 
 template <int Dim>
 template <bool Periodic>
-void NeighbourSearch<Dim>::fillRow(std::size_t i, double radius2, NeighbourList& list) const {
+void NeighbourSearch<Dim>::fillRow(std::size_t i, double radius2, const AcceptMask& mask,
+                                   NeighbourList& list) const {
     const auto xs = cells_.sortedPositions();
     const auto order = cells_.order();
     const auto self = static_cast<std::size_t>(cells_.slotOf()[i]);
@@ -121,19 +143,45 @@ void NeighbourSearch<Dim>::fillRow(std::size_t i, double radius2, NeighbourList&
     const std::size_t begin = list.offsets[i];
     const std::size_t length = list.offsets[i + 1] - begin;
     Index* ids = list.neighbours.data() + begin;
-    double* dist = list.distances.data() + begin; // d2 here, square roots taken in buildRows()
-    // Branch-free compaction: each candidate is written at the cursor, which advances only for
-    // accepted ones (the accept pattern is random, a branch on it would mispredict often). The
-    // guard keeps the writes inside the row; it only turns false once the row is complete.
+    double* dist = list.distances.data() + begin; // d2 until the square roots at the end
     std::size_t accepted = 0;
-    for (int r = 0; r < m; ++r) {
-        for (std::size_t k = ranges[r].begin; k < ranges[r].end; ++k) {
-            const double d2 = squaredLength<Dim>(periodic.displacement<Periodic, Dim>(xi, xs[k]));
-            if (accepted < length) {
-                ids[accepted] = order[k];
-                dist[accepted] = d2;
+    if (mask.complete) {
+        // The accepted positions, in increasing order: walk the runs alongside. The distance is
+        // recomputed by the same expression as in the count pass, so it has the same bits.
+        int r = 0;
+        std::size_t runFirst = 0; // position of ranges[r].begin in the row
+        for (int w = 0; w < AcceptMask::words; ++w) {
+            for (std::uint64_t bits = mask.word[w]; bits != 0; bits &= bits - 1) {
+                const std::size_t position = 64 * static_cast<std::size_t>(w) +
+                                             static_cast<std::size_t>(std::countr_zero(bits));
+                while (position >= runFirst + (ranges[r].end - ranges[r].begin)) {
+                    runFirst += ranges[r].end - ranges[r].begin;
+                    ++r;
+                }
+                const std::size_t k = ranges[r].begin + (position - runFirst);
+                if (accepted < length) {
+                    ids[accepted] = order[k];
+                    dist[accepted] =
+                        squaredLength<Dim>(periodic.displacement<Periodic, Dim>(xi, xs[k]));
+                }
+                ++accepted;
             }
-            accepted += static_cast<std::size_t>((d2 < radius2) & (k != self));
+        }
+    } else {
+        // Branch-free compaction: each candidate is written at the cursor, which advances only
+        // for accepted ones (the accept pattern is random, a branch on it would mispredict
+        // often). The guard keeps the writes inside the row; it only turns false once the row is
+        // complete.
+        for (int r = 0; r < m; ++r) {
+            for (std::size_t k = ranges[r].begin; k < ranges[r].end; ++k) {
+                const double d2 =
+                    squaredLength<Dim>(periodic.displacement<Periodic, Dim>(xi, xs[k]));
+                if (accepted < length) {
+                    ids[accepted] = order[k];
+                    dist[accepted] = d2;
+                }
+                accepted += static_cast<std::size_t>((d2 < radius2) & (k != self));
+            }
         }
     }
     if (accepted != length) {
@@ -146,6 +194,10 @@ void NeighbourSearch<Dim>::fillRow(std::size_t i, double radius2, NeighbourList&
     }
     thread_local std::vector<std::pair<Index, double>> scratch;
     sortRow(ids, dist, length, scratch);
+    // Packed square roots while the row is in cache (Eigen's are vectorised, std::sqrt in a loop
+    // is not because of errno; both are correctly rounded, so the bits are the same).
+    auto row = Eigen::Map<Eigen::ArrayXd>(dist, static_cast<Eigen::Index>(length));
+    row = row.sqrt();
 }
 
 template <int Dim>
@@ -180,7 +232,9 @@ void NeighbourSearch<Dim>::buildRows(NeighbourList& list) {
     list.offsets[0] = 0;
 
     // Count pass: independent per particle.
-    parallelFor(n, [&](std::size_t i) { list.offsets[i + 1] = countRow<Periodic>(i, radius2); });
+    masks_.resize(n);
+    parallelFor(
+        n, [&](std::size_t i) { list.offsets[i + 1] = countRow<Periodic>(i, radius2, masks_[i]); });
     for (std::size_t i = 0; i < n; ++i) {
         list.offsets[i + 1] += list.offsets[i];
     }
@@ -194,12 +248,7 @@ void NeighbourSearch<Dim>::buildRows(NeighbourList& list) {
     list.distances.resize(pairs);
 
     // Fill pass: rows are disjoint, independent per particle (sort scratch per thread).
-    parallelFor(n, [&](std::size_t i) { fillRow<Periodic>(i, radius2, list); });
-    // The fill pass stored d2; one packed square root over all pairs (Eigen's is vectorised,
-    // std::sqrt in a loop is not because of errno; both are correctly rounded, so identical).
-    auto distances =
-        Eigen::Map<Eigen::ArrayXd>(list.distances.data(), static_cast<Eigen::Index>(pairs));
-    distances = distances.sqrt();
+    parallelFor(n, [&](std::size_t i) { fillRow<Periodic>(i, radius2, masks_[i], list); });
 }
 
 template <int Dim>

@@ -4,13 +4,15 @@
 #include "neighbourSearch/CellList.hpp"
 #include "neighbourSearch/NeighbourList.hpp"
 
+#include <array>
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
 
 namespace mps {
 
-//- Fixed-radius neighbour search: a cell list (cells of the search radius) and CSR lists.
+//- Fixed-radius neighbour search: a cell list (cells of half the search radius) and CSR lists.
 //
 //  Inclusion rule: j != i is a neighbour of i iff d2 < radius*radius, where d2 is the sum over
 //  axes 0, 1(, 2) in that order of (x_j - x_i)_d^2 in double precision; the stored distance is
@@ -57,15 +59,26 @@ public:
     const CellList<Dim>& cells() const { return cells_; }
 
 private:
+    //- Which candidates of a row were accepted, by position in the row's runs of slots: set by
+    //  the count pass so that the fill pass computes distances only for the neighbours (about
+    //  half the candidates). Rows with more candidates than bits are filled by a full rescan.
+    struct AcceptMask {
+        static constexpr int words = 2;
+        static constexpr std::size_t bits = 64 * words;
+        std::array<std::uint64_t, words> word{};
+        bool complete = false;
+    };
+
     template <bool Periodic>
-    std::size_t countRow(std::size_t i, double radius2) const;
+    std::size_t countRow(std::size_t i, double radius2, AcceptMask& mask) const;
     template <bool Periodic>
-    void fillRow(std::size_t i, double radius2, NeighbourList& list) const;
+    void fillRow(std::size_t i, double radius2, const AcceptMask& mask, NeighbourList& list) const;
     template <bool Periodic>
     void buildRows(NeighbourList& list);
 
     double radius_;
     CellList<Dim> cells_;
+    std::vector<AcceptMask> masks_; // per particle, between the two passes of build()
     bool warnedSparse_ = false;
 };
 

@@ -384,6 +384,21 @@ TEST(NeighbourSearch, AllParticlesInOneCell) {
     expectMatchesBruteForce<3>(list3, y, 1.0);
 }
 
+TEST(NeighbourSearch, CrowdedRowsBeyondTheAcceptMaskMatchBruteForce) {
+    // A crowded patch (about 600 candidates a row, more than the count pass's 128 mask bits:
+    // those rows are filled by the rescan) next to a sparse one (about 30: the mask path), and a
+    // 3D crowd.
+    auto x = randomCloud<2>(400, 2.0, 23);
+    for (const auto& p : randomCloud<2>(200, 6.0, 24, Vector<2>(1.5, 0.0))) {
+        x.push_back(p);
+    }
+    const auto list = buildList<2>(x, 1.0);
+    expectMatchesBruteForce<2>(list, x, 1.0);
+    EXPECT_GT(list.of(0).size(), 128u);
+    const auto y = randomCloud<3>(300, 1.5, 25);
+    expectMatchesBruteForce<3>(buildList<3>(y, 1.0), y, 1.0);
+}
+
 TEST(NeighbourSearch, CoincidentPointsAreNeighboursAtZeroDistance) {
     Points<2> x{Vector<2>(1.0, 1.0), Vector<2>(3.0, 1.0), Vector<2>(1.0, 1.0), Vector<2>(1.5, 1.0),
                 Vector<2>(1.0, 1.0)};
