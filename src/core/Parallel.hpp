@@ -19,14 +19,13 @@ int teamSize();
 //- Below this many items a loop runs on one thread: the fork costs more than it saves.
 inline constexpr std::size_t parallelThreshold = 2048;
 
-//- body(i) for every i in [0, n), spread over the threads (static schedule). Each i must write
-//  only its own outputs: then the result does not depend on the thread count. An exception of a
-//  body is rethrown after the loop (the one of the lowest i, so the message is deterministic).
+namespace detail {
+
 template <class Body>
-void parallelFor(std::size_t n, Body&& body) {
+void parallelForIf(std::size_t n, bool parallel, Body&& body) {
     std::exception_ptr error;
     std::size_t errorAt = n;
-#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
+#pragma omp parallel for schedule(static) if (parallel)
     for (std::size_t i = 0; i < n; ++i) {
         try {
             body(i);
@@ -41,6 +40,22 @@ void parallelFor(std::size_t n, Body&& body) {
     if (error) {
         std::rethrow_exception(error);
     }
+}
+
+} // namespace detail
+
+//- body(i) for every i in [0, n), spread over the threads (static schedule). Each i must write
+//  only its own outputs: then the result does not depend on the thread count. An exception of a
+//  body is rethrown after the loop (the one of the lowest i, so the message is deterministic).
+template <class Body>
+void parallelFor(std::size_t n, Body&& body) {
+    detail::parallelForIf(n, n >= parallelThreshold, body);
+}
+
+//- parallelFor for a few coarse items (blocks of thousands of rows each): parallel from two.
+template <class Body>
+void parallelForBlocks(std::size_t n, Body&& body) {
+    detail::parallelForIf(n, n >= 2, body);
 }
 
 //- Sum of term(i) over [0, n) in fixed blocks of `sumBlock` items, each added up in order and

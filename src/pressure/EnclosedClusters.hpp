@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace mps {
@@ -17,8 +18,10 @@ namespace mps {
 //  closed box full of fluid; a wall particle that sees no fluid and no free surface.
 //
 //  The clusters are the connected components of the graph of A's off-diagonal entries
-//  (unknowns i, j coupled when A_ij != 0), found by a depth-first flood fill: O(unknowns + nnz)
-//  per call, work arrays kept between calls.
+//  (unknowns i, j coupled when A_ij != 0; A symmetric), found by union-find (Tarjan 1975) over
+//  the lower triangle, read in row order: in parallel inside fixed blocks of rows, then over the
+//  couplings between blocks. About O(unknowns + nnz) per call, work arrays kept between calls.
+//  Clusters are numbered in increasing order of their smallest unknown, whatever the thread count.
 class EnclosedClusters {
 public:
     //- touchesSurface[k] = 1 if unknown k has a free-surface neighbour. Returns the number of
@@ -32,10 +35,10 @@ public:
     std::size_t members() const { return members_; }
 
 private:
-    std::vector<Index> component_;      // per unknown: connected component id
-    std::vector<std::uint8_t> bounded_; // per component: touches the surface
-    std::vector<Index> relabel_;        // per component: enclosed id or -1
-    std::vector<Index> stack_;
+    std::vector<Index> parent_;         // per unknown: union-find parent, then component root
+    std::vector<std::uint8_t> bounded_; // per root: touches the surface
+    std::vector<Index> relabel_;        // per root: enclosed id or -1
+    std::vector<std::vector<std::pair<Index, Index>>> crossings_; // per block: (row, earlier j)
     std::vector<Index> clusterOf_;
     std::size_t count_ = 0;
     std::size_t members_ = 0;

@@ -2,15 +2,18 @@
 
 #include "PressureTestSupport.hpp"
 #include "core/Error.hpp"
+#include "core/Parallel.hpp"
 #include "operators/Laplacian.hpp"
 #include "operators/ReferenceDensity.hpp"
 #include "pressure/EnclosedClusters.hpp"
 #include "pressure/NumberDensitySurface.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <gtest/gtest.h>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -302,6 +305,101 @@ TEST(EnclosedClusters, ComponentsWithoutSurface) {
     // The same call again (work arrays reused) gives the same answer.
     EXPECT_EQ(clusters.find(A, touches), 2u);
     EXPECT_THROW(clusters.find(A, std::vector<std::uint8_t>(4, 0)), Error);
+}
+
+namespace {
+
+// Serial oracle: components by breadth-first search in increasing seed order, enclosed ones
+// numbered in that order.
+std::vector<Index> enclosedOracle(const SparseMatrix& A, const std::vector<std::uint8_t>& touches) {
+    const auto m = static_cast<std::size_t>(A.rows());
+    std::vector<Index> component(m, -1);
+    std::vector<std::uint8_t> bounded;
+    for (std::size_t seed = 0; seed < m; ++seed) {
+        if (component[seed] >= 0) {
+            continue;
+        }
+        const auto id = static_cast<Index>(bounded.size());
+        bounded.push_back(0);
+        std::vector<Index> queue{static_cast<Index>(seed)};
+        component[seed] = id;
+        for (std::size_t q = 0; q < queue.size(); ++q) {
+            const Index k = queue[q];
+            bounded.back() |= touches[static_cast<std::size_t>(k)];
+            for (SparseMatrix::InnerIterator it(A, k); it; ++it) {
+                const auto j = static_cast<Index>(it.col());
+                if (j != k && it.value() != 0.0 && component[static_cast<std::size_t>(j)] < 0) {
+                    component[static_cast<std::size_t>(j)] = id;
+                    queue.push_back(j);
+                }
+            }
+        }
+    }
+    std::vector<Index> relabel(bounded.size(), -1);
+    Index next = 0;
+    for (std::size_t c = 0; c < bounded.size(); ++c) {
+        if (!bounded[c]) {
+            relabel[c] = next++;
+        }
+    }
+    std::vector<Index> cluster(m);
+    for (std::size_t k = 0; k < m; ++k) {
+        cluster[k] = relabel[static_cast<std::size_t>(component[k])];
+    }
+    return cluster;
+}
+
+} // namespace
+
+TEST(EnclosedClusters, ComponentsAcrossRowBlocksMatchASerialSearch) {
+    // 20000 unknowns (several of the search's 4096-row blocks), sparse random couplings of short
+    // and long range: components of every size, many spanning blocks, some enclosed; one
+    // coupling with a zero value does not connect.
+    const int m = 20000;
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> row(0, m - 1);
+    std::uniform_int_distribution<int> shortHop(1, 40);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int k = 0; k < m; ++k) {
+        t.emplace_back(k, k, 1.0);
+    }
+    const auto couple = [&](int a, int b, double v) {
+        if (a != b) {
+            t.emplace_back(a, b, v);
+            t.emplace_back(b, a, v);
+        }
+    };
+    for (int e = 0; e < 7000; ++e) {
+        const int a = row(rng);
+        couple(a, std::min(m - 1, a + shortHop(rng)), -1.0);
+    }
+    for (int e = 0; e < 2500; ++e) {
+        couple(row(rng), row(rng), -1.0);
+    }
+    couple(10, 15000, 0.0);
+    SparseMatrix A(m, m);
+    A.setFromTriplets(t.begin(), t.end());
+    A.makeCompressed();
+    std::vector<std::uint8_t> touches(static_cast<std::size_t>(m), 0);
+    for (int k = 0; k < m; k += 97) {
+        touches[static_cast<std::size_t>(k)] = 1;
+    }
+    const std::vector<Index> expected = enclosedOracle(A, touches);
+    const Index expectedCount = *std::max_element(expected.begin(), expected.end()) + 1;
+    ASSERT_GT(expectedCount, 100);                                  // many enclosed clusters...
+    ASSERT_LT(std::count(expected.begin(), expected.end(), -1), m); // ...and some bounded ones
+    const int threadsBefore = threadCount();
+    for (int threads : {1, 2}) {
+        setThreadCount(threads);
+        EnclosedClusters clusters;
+        EXPECT_EQ(clusters.find(A, touches), static_cast<std::size_t>(expectedCount));
+        const auto id = clusters.clusterOf();
+        ASSERT_EQ(std::vector<Index>(id.begin(), id.end()), expected) << threads << " threads";
+        EXPECT_EQ(clusters.members(),
+                  static_cast<std::size_t>(std::count_if(expected.begin(), expected.end(),
+                                                         [](Index c) { return c >= 0; })));
+    }
+    setThreadCount(threadsBefore);
 }
 
 TEST(EnclosedClusters, ClosedBoxIsOneClusterOpenTankNone) {
