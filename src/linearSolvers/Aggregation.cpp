@@ -1,5 +1,6 @@
 #include "linearSolvers/Aggregation.hpp"
 
+#include "core/GrowingStorage.hpp"
 #include "core/Parallel.hpp"
 #include "linearSolvers/ChebyshevSmoother.hpp"
 
@@ -16,7 +17,7 @@ void Aggregation::build(const CsrView& A, const std::vector<double>& diagonal, d
     filtered.outer.assign(n + 1, 0);
     rootDiagonal_.resize(n);
     parallelFor(n, [&](std::size_t i) { rootDiagonal_[i] = std::sqrt(diagonal[i]); });
-    strong_.resize(static_cast<std::size_t>(A.outer[A.rows]));
+    resizeWithSlack(strong_, static_cast<std::size_t>(A.outer[A.rows]));
     parallelFor(n, [&](std::size_t i) {
         int count = 1; // the diagonal
         const double bound = threshold * rootDiagonal_[i];
@@ -31,8 +32,8 @@ void Aggregation::build(const CsrView& A, const std::vector<double>& diagonal, d
     for (std::size_t i = 0; i < n; ++i) {
         filtered.outer[i + 1] += filtered.outer[i];
     }
-    filtered.col.resize(static_cast<std::size_t>(filtered.outer[n]));
-    filtered.val.resize(static_cast<std::size_t>(filtered.outer[n]));
+    resizeWithSlack(filtered.col, static_cast<std::size_t>(filtered.outer[n]));
+    resizeWithSlack(filtered.val, static_cast<std::size_t>(filtered.outer[n]));
     parallelFor(n, [&](std::size_t i) {
         auto at = static_cast<std::size_t>(filtered.outer[i]);
         double lumped = 0.0; // the weak connections, added to the diagonal

@@ -1,5 +1,6 @@
 #include "linearSolvers/CsrMatrix.hpp"
 
+#include "core/GrowingStorage.hpp"
 #include "core/Parallel.hpp"
 
 #include <algorithm>
@@ -81,8 +82,8 @@ void multiply(const CsrView& X, const CsrView& Y, CsrMatrix& C, ProductScratch& 
                 C.outer[static_cast<std::size_t>(i) + 1] += C.outer[static_cast<std::size_t>(i)];
             }
             const auto nonZeros = static_cast<std::size_t>(C.outer[static_cast<std::size_t>(rows)]);
-            C.col.resize(nonZeros);
-            C.val.resize(nonZeros);
+            resizeWithSlack(C.col, nonZeros);
+            resizeWithSlack(C.val, nonZeros);
         }
         const auto offset = static_cast<std::ptrdiff_t>(C.outer[static_cast<std::size_t>(begin)]);
         std::copy(own.cols.begin(), own.cols.end(), C.col.begin() + offset);
@@ -114,8 +115,8 @@ void transpose(const CsrView& X, CsrMatrix& T) {
     for (int c = 0; c < X.cols; ++c) {
         T.outer[static_cast<std::size_t>(c) + 1] += T.outer[static_cast<std::size_t>(c)];
     }
-    T.col.resize(static_cast<std::size_t>(nonZeros));
-    T.val.resize(static_cast<std::size_t>(nonZeros));
+    resizeWithSlack(T.col, static_cast<std::size_t>(nonZeros));
+    resizeWithSlack(T.val, static_cast<std::size_t>(nonZeros));
     std::vector<int> next(T.outer.begin(), T.outer.end() - 1);
     for (int i = 0; i < X.rows; ++i) {
         for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {

@@ -1,6 +1,7 @@
 #include "linearSolvers/SmoothedAggregationPreconditioner.hpp"
 
 #include "core/Error.hpp"
+#include "core/GrowingStorage.hpp"
 #include "core/Parallel.hpp"
 #include "linearSolvers/SparseOps.hpp"
 
@@ -87,7 +88,7 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
             return;
         }
         if (l == 0) {
-            fineValues_.resize(static_cast<std::size_t>(M.outer[M.rows]));
+            resizeWithSlack(fineValues_, static_cast<std::size_t>(M.outer[M.rows]));
             parallelFor(n, [&](std::size_t i) {
                 for (int p = M.outer[i]; p < M.outer[i + 1]; ++p) {
                     fineValues_[static_cast<std::size_t>(p)] = static_cast<float>(M.val[p]);
