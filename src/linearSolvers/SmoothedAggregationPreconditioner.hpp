@@ -28,14 +28,16 @@ namespace mps {
 //  symmetric as A is); R = P^T; the coarsest solve is exact; each apply starts from z = 0.
 //  Settings (key, default): `strongThreshold` 0.05 (on the MPS matrix at re = 3.1 l0 the
 //  eight nearest lattice neighbours are strong, |A_ij| / sqrt(A_ii A_jj) = 0.06-0.11, so the
-//  aggregates are about 3 x 3; docs/numerics.md), `degree` 2 (Chebyshev), `eigenvalueRatio` 4
-//  (the Chebyshev interval [lambda_max / 4, lambda_max]: 8 iterations at 1e5 unknowns against 12
-//  with ML's 20), `coarseSize` 200 (unknowns of the coarsest level), `maxLevels` 12.
+//  aggregates are about 3 x 3; docs/numerics.md), `degree` 1 (Chebyshev; degree 2 takes fewer
+//  iterations, 8 against 11 at 7e5 unknowns, but more time: docs/performance.md),
+//  `eigenvalueRatio` 4 (the Chebyshev interval [lambda_max / 4, lambda_max]: 8 iterations at 1e5
+//  unknowns against 12 with ML's 20, at degree 2), `coarseSize` 200 (unknowns of the coarsest
+//  level), `maxLevels` 12.
 class SmoothedAggregationPreconditioner final : public Preconditioner {
 public:
     struct Settings {
         double strongThreshold = 0.05; // in (0, 1)
-        int degree = 2;                // Chebyshev degree (>= 1)
+        int degree = 1;                // Chebyshev degree (>= 1)
         double eigenvalueRatio = 4.0;  // the smoother's interval: [lambda / ratio, lambda] (> 1)
         int coarseSize = 200;          // at most this many unknowns: the coarsest level (>= 1)
         int maxLevels = 12;            // >= 1

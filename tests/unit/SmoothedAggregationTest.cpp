@@ -300,7 +300,7 @@ TEST_F(SmoothedAggregationTest, DictionaryDefaultsMapFormAndBadKeys) {
     const auto byName = solverFrom("{type: PCG, preconditioner: smoothedAggregation}");
     const auto& d = saOf(*byName).settings();
     EXPECT_EQ(d.strongThreshold, 0.05);
-    EXPECT_EQ(d.degree, 2);
+    EXPECT_EQ(d.degree, 1);
     EXPECT_EQ(d.eigenvalueRatio, 4.0);
     EXPECT_EQ(d.coarseSize, 200);
     EXPECT_EQ(d.maxLevels, 12);
