@@ -29,7 +29,7 @@ namespace mps {
 //  Settings (key, default): `strongThreshold` 0.05 (on the MPS matrix at re = 3.1 l0 the
 //  eight nearest lattice neighbours are strong, |A_ij| / sqrt(A_ii A_jj) = 0.06-0.11, so the
 //  aggregates are about 3 x 3; docs/numerics.md), `degree` 1 (Chebyshev; degree 2 takes fewer
-//  iterations, 8 against 11 at 7e5 unknowns, but more time: docs/performance.md),
+//  iterations, 8 against 11 at 7e5 unknowns, but more time: docs/numerics.md),
 //  `eigenvalueRatio` 4 (the Chebyshev interval [lambda_max / 4, lambda_max]: 8 iterations at 1e5
 //  unknowns against 12 with ML's 20, at degree 2), `coarseSize` 200 (unknowns of the coarsest
 //  level), `maxLevels` 12.

@@ -1,6 +1,7 @@
 #include "neighbourSearch/NeighbourSearch.hpp"
 
 #include "core/Error.hpp"
+#include "core/GrowingStorage.hpp"
 #include "core/Log.hpp"
 #include "core/Parallel.hpp"
 
@@ -240,12 +241,8 @@ void NeighbourSearch<Dim>::buildRows(NeighbourList& list) {
     }
 
     const std::size_t pairs = list.offsets[n];
-    if (pairs > list.neighbours.capacity()) {
-        list.neighbours.reserve(pairs + pairs / 16);
-        list.distances.reserve(pairs + pairs / 16);
-    }
-    list.neighbours.resize(pairs);
-    list.distances.resize(pairs);
+    resizeWithSlack(list.neighbours, pairs);
+    resizeWithSlack(list.distances, pairs);
 
     // Fill pass: rows are disjoint, independent per particle (sort scratch per thread).
     parallelFor(n, [&](std::size_t i) { fillRow<Periodic>(i, radius2, masks_[i], list); });

@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/Parallel.hpp"
 
+#include <algorithm>
 #include <fmt/core.h>
 
 namespace mps {
