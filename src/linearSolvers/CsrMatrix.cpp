@@ -127,4 +127,56 @@ void transpose(const CsrView& X, CsrMatrix& T) {
     }
 }
 
+void gatherRows(const CsrView& X, std::span<const std::int32_t> rowOf, CsrMatrix& Y) {
+    const std::size_t m = rowOf.size();
+    Y.rows = static_cast<int>(m);
+    Y.cols = X.cols;
+    Y.outer.resize(m + 1);
+    Y.outer[0] = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+        const std::int32_t r = rowOf[i];
+        Y.outer[i + 1] = Y.outer[i] + (r < 0 ? 0 : X.outer[r + 1] - X.outer[r]);
+    }
+    resizeWithSlack(Y.col, static_cast<std::size_t>(Y.outer[m]));
+    resizeWithSlack(Y.val, static_cast<std::size_t>(Y.outer[m]));
+    parallelFor(m, [&](std::size_t i) {
+        const std::int32_t r = rowOf[i];
+        if (r >= 0) {
+            std::copy(X.col + X.outer[r], X.col + X.outer[r + 1], Y.col.data() + Y.outer[i]);
+            std::copy(X.val + X.outer[r], X.val + X.outer[r + 1], Y.val.data() + Y.outer[i]);
+        }
+    });
+}
+
+void renumberColumns(const CsrView& X, std::span<const std::int32_t> newColumn, int columns,
+                     CsrMatrix& Y) {
+    const auto rows = static_cast<std::size_t>(X.rows);
+    Y.rows = X.rows;
+    Y.cols = columns;
+    Y.outer.resize(rows + 1);
+    Y.outer[0] = 0;
+    parallelFor(rows, [&](std::size_t i) {
+        int kept = 0;
+        for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {
+            kept += newColumn[static_cast<std::size_t>(X.col[p])] >= 0 ? 1 : 0;
+        }
+        Y.outer[i + 1] = kept;
+    });
+    for (std::size_t i = 0; i < rows; ++i) {
+        Y.outer[i + 1] += Y.outer[i];
+    }
+    resizeWithSlack(Y.col, static_cast<std::size_t>(Y.outer[rows]));
+    resizeWithSlack(Y.val, static_cast<std::size_t>(Y.outer[rows]));
+    parallelFor(rows, [&](std::size_t i) {
+        auto at = static_cast<std::size_t>(Y.outer[i]);
+        for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {
+            const std::int32_t c = newColumn[static_cast<std::size_t>(X.col[p])];
+            if (c >= 0) {
+                Y.col[at] = c;
+                Y.val[at++] = X.val[p];
+            }
+        }
+    });
+}
+
 } // namespace mps

@@ -5,8 +5,10 @@
 
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <new>
+#include <span>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -93,6 +95,15 @@ struct ProductScratch {
 
 //- T = X^T (a counting pass over X's columns; rows of T come out sorted).
 void transpose(const CsrView& X, CsrMatrix& T);
+
+//- Y = the rows of X that rowOf picks: row i of Y is row rowOf[i] of X, empty where
+//  rowOf[i] < 0 (a prefix sum over the counts, then the rows copied in parallel).
+void gatherRows(const CsrView& X, std::span<const std::int32_t> rowOf, CsrMatrix& Y);
+
+//- Y = X with column c renamed newColumn[c] and dropped where that is < 0; Y has `columns`
+//  columns. Rows stay sorted where newColumn is increasing on the kept columns.
+void renumberColumns(const CsrView& X, std::span<const std::int32_t> newColumn, int columns,
+                     CsrMatrix& Y);
 
 //- y = X x on raw arrays (x of X.cols, y of X.rows), in parallel over rows.
 template <class Value>

@@ -3,6 +3,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 #include "linearSolvers/SparseMatrix.hpp"
+#include "linearSolvers/UnknownIdentity.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -54,6 +55,12 @@ public:
                                     Eigen::VectorXd& x) = 0;
 
     virtual const SolverControls& controls() const = 0;
+
+    //- Which particle each unknown of the next solve's matrix is (Preconditioner::identify);
+    //  solvers without a setup to keep ignore it.
+    virtual void identifyUnknowns(const UnknownIdentity& /*identity*/) {}
+    //- The next solve keeps nothing of the earlier ones but the guess it is given.
+    virtual void dropKeptSetup() {}
 
     //- From the `solver` dictionary: `{type: PCG, preconditioner: DIC, tolerance: 1e-8, ...}`.
     static std::unique_ptr<LinearSolver> New(const Dictionary& solverDict);

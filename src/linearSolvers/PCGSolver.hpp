@@ -30,6 +30,16 @@ public:
                             Eigen::VectorXd& x) override;
 
     const SolverControls& controls() const override { return controls_; }
+    void identifyUnknowns(const UnknownIdentity& identity) override {
+        if (preconditioner_) {
+            preconditioner_->identify(identity);
+        }
+    }
+    void dropKeptSetup() override {
+        if (preconditioner_) {
+            preconditioner_->dropKeptSetup();
+        }
+    }
     //- nullptr for plain CG.
     const Preconditioner* preconditioner() const { return preconditioner_.get(); }
 

@@ -3,6 +3,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 #include "linearSolvers/SparseMatrix.hpp"
+#include "linearSolvers/UnknownIdentity.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -22,6 +23,13 @@ public:
     //- Build M for A (called once per solve: the matrix changes every time step). Throws Error
     //  if A has a missing or non-positive diagonal entry.
     virtual void update(const SparseMatrix& A) = 0;
+
+    //- Which particle each unknown of the next update()'s matrix is. A preconditioner may keep
+    //  its setup from one update to the next when the particles are the same; the default
+    //  ignores it (every update builds anew), as does an update without it.
+    virtual void identify(const UnknownIdentity& /*identity*/) {}
+    //- Build anew at the next update: what a run continued from a written time will do.
+    virtual void dropKeptSetup() {}
 
     //- z = M^-1 r for the matrix of the last update(); r and z must not alias.
     virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;

@@ -5,7 +5,9 @@
 #include "core/Parallel.hpp"
 #include "linearSolvers/SparseOps.hpp"
 
+#include <algorithm>
 #include <fmt/core.h>
+#include <utility>
 
 namespace mps {
 
@@ -17,6 +19,8 @@ constexpr double boundMargin = 1.1;
 // A level that aggregates fewer rows than this into each coarse unknown ends the hierarchy: its
 // coarse level would cost about as much as itself.
 constexpr double stalledCoarsening = 0.9;
+// A kept setup is rebuilt when more than 1 in this many of its unknowns came or went.
+constexpr std::size_t maxChangedFraction = 50;
 
 } // namespace
 
@@ -30,6 +34,7 @@ SmoothedAggregationPreconditioner::Settings::read(const Dictionary& coeffs) {
         coeffs.getOrDefault("eigenvalueRatio", s.eigenvalueRatio, Range::above(1.0));
     s.coarseSize = coeffs.getIntOrDefault("coarseSize", s.coarseSize, Range::atLeast(1));
     s.maxLevels = coeffs.getIntOrDefault("maxLevels", s.maxLevels, Range::atLeast(1));
+    s.setupInterval = coeffs.getIntOrDefault("setupInterval", s.setupInterval, Range::atLeast(1));
     return s;
 }
 
@@ -38,44 +43,133 @@ SmoothedAggregationPreconditioner::SmoothedAggregationPreconditioner(const Setti
 
 SmoothedAggregationPreconditioner::~SmoothedAggregationPreconditioner() = default;
 
+void SmoothedAggregationPreconditioner::identify(const UnknownIdentity& identity) {
+    pending_ = identity;
+    pendingSet_ = true;
+}
+
 void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
+    const bool identified = std::exchange(pendingSet_, false);
+    const bool keep = settings_.setupInterval > 1 && identified;
+    if (keep && solvesOnSetup_ > 0 && solvesOnSetup_ < settings_.setupInterval) {
+        const int solves = std::exchange(solvesOnSetup_, 0); // 0 until the refresh is complete
+        if (refreshFinest(A)) {
+            solvesOnSetup_ = solves + 1;
+            return;
+        }
+    }
+    solvesOnSetup_ = 0;
+    refreshed_ = false;
+    setup(A);
+    ++setups_;
+    if (keep && rememberSetup(A)) {
+        solvesOnSetup_ = 1;
+    }
+}
+
+bool SmoothedAggregationPreconditioner::rememberSetup(const SparseMatrix& A) {
+    const auto m = static_cast<std::size_t>(A.rows());
+    if (levelCount_ < 2 || pending_.particleOf.size() != m) {
+        return false; // one exact level (nothing to keep), or not this matrix's identity
+    }
+    setupUnknownOf_.assign(pending_.particles, -1);
+    for (std::size_t k = 0; k < m; ++k) {
+        const Index i = pending_.particleOf[k];
+        if (i < 0 || static_cast<std::size_t>(i) >= pending_.particles ||
+            setupUnknownOf_[static_cast<std::size_t>(i)] >= 0) {
+            return false; // not one particle per unknown
+        }
+        setupUnknownOf_[static_cast<std::size_t>(i)] = static_cast<Index>(k);
+    }
+    setupLayout_ = pending_.layout;
+    return true;
+}
+
+bool SmoothedAggregationPreconditioner::refreshFinest(const SparseMatrix& A) {
+    const auto m = static_cast<std::size_t>(A.rows());
+    if (pending_.layout != setupLayout_ || pending_.particles != setupUnknownOf_.size() ||
+        pending_.particleOf.size() != m) {
+        return false;
+    }
+    const Level& fine = levels_[0];
+    const auto setupRows = static_cast<std::size_t>(fine.P.rows);
+    setupIndexOf_.resize(m);
+    currentIndexOf_.assign(setupRows, -1);
+    // Particle order numbers both the setup's unknowns and A's, so the map is increasing.
+    parallelFor(m, [&](std::size_t k) {
+        const auto i = static_cast<std::size_t>(pending_.particleOf[k]);
+        const Index j = i < setupUnknownOf_.size() ? setupUnknownOf_[i] : -1;
+        setupIndexOf_[k] = j;
+        if (j >= 0) {
+            currentIndexOf_[static_cast<std::size_t>(j)] = static_cast<Index>(k);
+        }
+    });
+    const auto kept = static_cast<std::size_t>(std::count_if(
+        currentIndexOf_.begin(), currentIndexOf_.end(), [](Index k) { return k >= 0; }));
+    // Particles that joined or left the unknowns (the free surface moves) since the setup: a few
+    // near the surface; many would leave the kept aggregates a poor coarse space.
+    if (((m - kept) + (setupRows - kept)) * maxChangedFraction > setupRows) {
+        return false;
+    }
+    takeFinest(A);
+    gatherRows(fine.P.view(), setupIndexOf_, refreshedP_);
+    renumberColumns(fine.R.view(), currentIndexOf_, static_cast<int>(m), refreshedR_);
+    refreshed_ = true;
+    return true;
+}
+
+void SmoothedAggregationPreconditioner::takeFinest(const SparseMatrix& A) {
+    sparseOps::diagonalPositions(A, diagonalPositions_, "PCG(smoothedAggregation)");
+    Level& level = levels_[0];
+    level.A = CsrView::of(A);
+    const CsrView& M = level.A;
+    const auto n = static_cast<std::size_t>(M.rows);
+    level.diagonal.resize(n);
+    level.invDiagonal.resize(n);
+    parallelFor(n, [&](std::size_t i) { // the positions diagonalPositions found (and checked)
+        level.diagonal[i] = M.val[diagonalPositions_[static_cast<Eigen::Index>(i)]];
+        level.invDiagonal[i] = 1.0 / level.diagonal[i];
+    });
+    resizeWithSlack(fineValues_, static_cast<std::size_t>(M.outer[M.rows]));
+    parallelFor(n, [&](std::size_t i) {
+        for (int p = M.outer[i]; p < M.outer[i + 1]; ++p) {
+            fineValues_[static_cast<std::size_t>(p)] = static_cast<float>(M.val[p]);
+        }
+    });
+    for (auto* v : {&level.x, &level.r, &level.d, &level.next}) {
+        v->resize(n);
+    }
+}
+
+void SmoothedAggregationPreconditioner::setup(const SparseMatrix& A) {
     levelCount_ = 0;
     coarsest_.reset();
-    sparseOps::diagonalPositions(A, diagonalPositions_, "PCG(smoothedAggregation)");
     for (std::size_t l = 0;; ++l) {
         if (levels_.size() <= l) {
             levels_.emplace_back();
         }
         Level& level = levels_[l];
-        level.A = l == 0 ? CsrView::of(A) : level.owned.view();
-        const CsrView& M = level.A;
-        const auto n = static_cast<std::size_t>(M.rows);
-        if (l == 0) { // the positions diagonalPositions found (and checked)
-            level.diagonal.resize(n);
-            parallelFor(n, [&](std::size_t i) {
-                level.diagonal[i] = M.val[diagonalPositions_[static_cast<Eigen::Index>(i)]];
-            });
+        if (l == 0) {
+            takeFinest(A);
         } else {
-            diagonalOf(M, level.diagonal);
-        }
-        level.invDiagonal.resize(n);
-        parallelFor(n, [&](std::size_t i) {
-            const double a = level.diagonal[i];
-            level.invDiagonal[i] = a > 0.0 ? 1.0 / a : 0.0;
-        });
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!(level.diagonal[i] > 0.0)) {
-                throw Error(fmt::format("PCG(smoothedAggregation): the coarse matrix of level {} "
-                                        "has a non-positive diagonal at row {} ({}): the "
-                                        "pressure matrix is not positive definite",
-                                        l, i, level.diagonal[i]));
+            level.A = level.owned.view();
+            diagonalOf(level.A, level.diagonal);
+            level.invDiagonal.resize(level.diagonal.size());
+            for (std::size_t i = 0; i < level.diagonal.size(); ++i) {
+                if (!(level.diagonal[i] > 0.0)) {
+                    throw Error(fmt::format("PCG(smoothedAggregation): the coarse matrix of level "
+                                            "{} has a non-positive diagonal at row {} ({}): the "
+                                            "pressure matrix is not positive definite",
+                                            l, i, level.diagonal[i]));
+                }
+                level.invDiagonal[i] = 1.0 / level.diagonal[i];
+            }
+            for (auto* v : {&level.b, &level.x, &level.r, &level.d, &level.next}) {
+                v->resize(level.diagonal.size());
             }
         }
-        level.b.resize(n);
-        level.x.resize(n);
-        level.r.resize(n);
-        level.d.resize(n);
-        level.next.resize(n);
+        const CsrView& M = level.A;
+        const auto n = static_cast<std::size_t>(M.rows);
         levelCount_ = l + 1;
         const bool last = static_cast<int>(n) <= settings_.coarseSize ||
                           static_cast<int>(l) + 1 >= settings_.maxLevels;
@@ -86,14 +180,6 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
             level.aggregation.aggregates > stalledCoarsening * static_cast<double>(n)) {
             factorCoarsest(M);
             return;
-        }
-        if (l == 0) {
-            resizeWithSlack(fineValues_, static_cast<std::size_t>(M.outer[M.rows]));
-            parallelFor(n, [&](std::size_t i) {
-                for (int p = M.outer[i]; p < M.outer[i + 1]; ++p) {
-                    fineValues_[static_cast<std::size_t>(p)] = static_cast<float>(M.val[p]);
-                }
-            });
         }
         level.smoother.degree = settings_.degree;
         level.smoother.ratio = settings_.eigenvalueRatio;
@@ -174,10 +260,17 @@ void SmoothedAggregationPreconditioner::smoothAndCorrect(const Level& level,
     double* r = level.r.data();
     level.smoother.smooth(A, level.invDiagonal, b, x, true, true, r, level.d.data(),
                           level.next.data());
+    // A refreshed finest level maps its unknowns to the kept aggregates by particle: P = S^T P_s
+    // and R = P^T, S the injection into the setup's unknowns. The V-cycle stays symmetric, and
+    // positive definite while the smoother converges on the new A: the smoother's bound keeps a
+    // margin over the setup's spectrum, which moves little in setupInterval steps.
+    const bool refreshed = l == 0 && refreshed_;
+    const CsrMatrix& P = refreshed ? refreshedP_ : level.P;
+    const CsrMatrix& R = refreshed ? refreshedR_ : level.R;
     const Level& coarse = levels_[l + 1];
-    multiply(level.R.view(), r, coarse.b.data());
+    multiply(R.view(), r, coarse.b.data());
     cycle(l + 1, coarse.b.data(), coarse.x.data());
-    multiplyAdd(level.P.view(), coarse.x.data(), x); // x += P x_c
+    multiplyAdd(P.view(), coarse.x.data(), x); // x += P x_c
     level.smoother.smooth(A, level.invDiagonal, b, x, false, false, r, level.d.data(),
                           level.next.data());
 }

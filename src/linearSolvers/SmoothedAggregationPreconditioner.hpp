@@ -32,7 +32,8 @@ namespace mps {
 //  iterations, 8 against 11 at 7e5 unknowns, but more time: docs/numerics.md),
 //  `eigenvalueRatio` 4 (the Chebyshev interval [lambda_max / 4, lambda_max]: 8 iterations at 1e5
 //  unknowns against 12 with ML's 20, at degree 2), `coarseSize` 200 (unknowns of the coarsest
-//  level), `maxLevels` 12.
+//  level), `maxLevels` 12, `setupInterval` 3 (a setup's coarse levels serve up to 3 solves of the
+//  same particles: 6 to 10% less time per step; docs/numerics.md "Setup reuse").
 class SmoothedAggregationPreconditioner final : public Preconditioner {
 public:
     struct Settings {
@@ -41,6 +42,7 @@ public:
         double eigenvalueRatio = 4.0;  // the smoother's interval: [lambda / ratio, lambda] (> 1)
         int coarseSize = 200;          // at most this many unknowns: the coarsest level (>= 1)
         int maxLevels = 12;            // >= 1
+        int setupInterval = 3;         // solves one setup serves while the particles stay (>= 1)
 
         //- From the preconditioner's coefficients (an empty dictionary: all defaults).
         static Settings read(const Dictionary& coeffs);
@@ -54,6 +56,15 @@ public:
     //  index arrays in place (not copied), so A must stay alive and unchanged until the applies
     //  for it are done (PCG updates and applies within one solve).
     void update(const SparseMatrix& A) override;
+    //- With setupInterval > 1, an update that follows identify() keeps the coarse levels of the
+    //  last setup if it was built at most setupInterval - 1 updates ago on the same particle
+    //  layout, and takes the new matrix as its finest level: its smoother and residual use the
+    //  new values, and the finest P maps the new unknowns to the kept aggregates by particle
+    //  (an unknown the setup did not have gets no coarse correction). The span must stay valid
+    //  until that update.
+    void identify(const UnknownIdentity& identity) override;
+    //- The next update builds a new setup (a written time: a continued run starts with one).
+    void dropKeptSetup() override { solvesOnSetup_ = 0; }
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
     std::string name() const override { return "smoothedAggregation"; }
 
@@ -64,6 +75,8 @@ public:
     double operatorComplexity() const;
     //- Unknowns of level l of the last update.
     int unknowns(int level) const;
+    //- Hierarchies built so far (an update that reuses one does not count).
+    long setups() const { return setups_; }
 
 private:
     struct Level {
@@ -82,6 +95,15 @@ private:
         mutable std::vector<double> next; // and the next one
     };
 
+    void setup(const SparseMatrix& A);
+    //- The finest level's diagonal and single-precision values from A.
+    void takeFinest(const SparseMatrix& A);
+    //- After a setup: each particle's unknown in it, from the pending identity; false if the
+    //  identity does not fit A (then the setup is not kept).
+    bool rememberSetup(const SparseMatrix& A);
+    //- The kept setup with A as its finest matrix: false (nothing changed) if A's particles are
+    //  not the setup's layout or too many unknowns came or went.
+    bool refreshFinest(const SparseMatrix& A);
     void cycle(std::size_t level, const double* b, double* x) const;
     template <class Value>
     void smoothAndCorrect(const Level& level, const BasicCsrView<Value>& A, std::size_t l,
@@ -104,6 +126,22 @@ private:
     std::unique_ptr<Eigen::SimplicialLLT<CoarseMatrix>> coarsest_;
     mutable Eigen::VectorXd coarseRhs_;
     mutable Eigen::VectorXd coarseSolution_;
+
+    // Reuse between solves (setupInterval > 1): what identify() gave for the next update; for the
+    // kept setup, each particle's unknown in it (-1: none) and its layout; for the current
+    // matrix, each unknown's setup unknown and each setup unknown's current one (-1: none), and
+    // the finest level's P and R renumbered to the current unknowns (used when refreshed_).
+    UnknownIdentity pending_;
+    bool pendingSet_ = false;
+    std::vector<Index> setupUnknownOf_;
+    std::uint64_t setupLayout_ = 0;
+    int solvesOnSetup_ = 0; // 0: no setup to keep
+    long setups_ = 0;
+    bool refreshed_ = false;
+    std::vector<Index> setupIndexOf_;
+    std::vector<Index> currentIndexOf_;
+    CsrMatrix refreshedP_;
+    CsrMatrix refreshedR_;
 };
 
 } // namespace mps

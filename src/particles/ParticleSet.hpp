@@ -4,6 +4,8 @@
 #include "core/Types.hpp"
 #include "particles/ParticleKind.hpp"
 
+#include <atomic>
+#include <cstdint>
 #include <fmt/core.h>
 #include <map>
 #include <span>
@@ -32,6 +34,10 @@ public:
 
     std::size_t size() const { return x_.size(); }
     bool empty() const { return x_.empty(); }
+
+    //- Changes whenever particle indices are renumbered (reorder, keep) and differs between sets:
+    //  equal versions and sizes mean particle i is the same particle (appending keeps it).
+    std::uint64_t layoutVersion() const { return layout_; }
 
     //- Append one particle; optional fields get their fill value.
     void add(ParticleKind kind, const VectorType& position,
@@ -172,6 +178,7 @@ private:
 
     //- Every field: new[i] = old[order[i]], i < order.size().
     void gather(std::span<const Index> order) {
+        layout_ = nextLayout();
         permute(x_, order);
         permute(u_, order);
         permute(p_, order);
@@ -195,6 +202,12 @@ private:
         values.swap(out);
     }
 
+    static std::uint64_t nextLayout() {
+        static std::atomic<std::uint64_t> counter{0};
+        return ++counter;
+    }
+
+    std::uint64_t layout_ = nextLayout();
     std::vector<VectorType> x_;
     std::vector<VectorType> u_;
     std::vector<double> p_;

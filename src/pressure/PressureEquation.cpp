@@ -127,6 +127,7 @@ PressureEquation<Dim>::solve(ParticleSet<Dim>& set, const NeighbourList& list, d
 
     result.assemblySeconds = clock.lap();
     if (m > 0) {
+        solver_->identifyUnknowns({particleOf, set.layoutVersion(), n});
         result.performance = solver_->solve(solvedMatrix(), rhs_, x_);
     } else {
         result.performance.solver = "none (no unknowns)";

@@ -71,6 +71,10 @@ public:
         return variational_ ? &*variational_ : nullptr;
     }
 
+    //- A time was written: the solver drops what a run continued from it would not have (a
+    //  kept preconditioner setup), so the continued run repeats the straight run's steps.
+    void checkpoint() { solver_->dropKeptSetup(); }
+
     //- Does a solve that did not converge stop the run (`onFailure: stop` of the solver)?
     bool stopOnSolverFailure() const {
         return solver_->controls().onFailure == SolverControls::OnFailure::stop;

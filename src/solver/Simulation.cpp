@@ -251,6 +251,7 @@ void Simulation<Dim>::write(double time, int step, double dt) {
         throw Error(fmt::format("cannot write time {}: {}; the times before it are complete",
                                 timeName(time, control_.writePrecision), e.what()));
     }
+    pressure_->checkpoint();
     if (functions_) {
         functions_->flush();
     }

@@ -26,20 +26,26 @@ void makeTinyDamBreak(ScratchCase& c, const std::string& endTime, const std::str
 
 } // namespace
 
-TEST(Restart, ContinuedRunEqualsStraightRunExactly) {
-    // Particles sorted by cell every 7 steps, an interval the written step is not a multiple of
-    // (checked below): a schedule counted from the restart would sort at other steps than the
-    // straight run's, and the sums would differ in their last bits.
+namespace {
+
+// Particles sorted by cell every 7 steps, an interval the written step is not a multiple of
+// (checked below): a schedule counted from the restart would sort at other steps than the
+// straight run's, and the sums would differ in their last bits. `preconditioner` replaces the
+// tutorial's IC0.
+void expectContinuedRunEqualsStraightRun(const std::string& preconditioner) {
+    const auto make = [&](ScratchCase& c, const std::string& endTime) {
+        makeTinyDamBreak(c, endTime, "0.05");
+        c.edit("system/controlDict.yaml", "reorderInterval: 20 ", "reorderInterval: 7 ");
+        c.edit("system/mpsSolution.yaml", "preconditioner: IC0 ",
+               "preconditioner: " + preconditioner + " ");
+        c.generate();
+    };
     ScratchCase straight(test::sourceDir() / "tutorials/damBreak");
-    makeTinyDamBreak(straight, "0.1", "0.05");
-    straight.edit("system/controlDict.yaml", "reorderInterval: 20 ", "reorderInterval: 7 ");
-    straight.generate();
+    make(straight, "0.1");
     ASSERT_EQ(straight.solve(), 0);
 
     ScratchCase restarted(test::sourceDir() / "tutorials/damBreak");
-    makeTinyDamBreak(restarted, "0.05", "0.05");
-    restarted.edit("system/controlDict.yaml", "reorderInterval: 20 ", "reorderInterval: 7 ");
-    restarted.generate();
+    make(restarted, "0.05");
     ASSERT_EQ(restarted.solve(), 0);
     const int writtenStep =
         Dictionary::fromFile(restarted.dir() / "0.05/uniform/time.yaml").get<int>("step");
@@ -64,6 +70,22 @@ TEST(Restart, ContinuedRunEqualsStraightRunExactly) {
     const auto pvd = restarted.read("particles.pvd");
     EXPECT_NE(pvd.find("file=\"0.05/particles.vtu\""), std::string::npos);
     EXPECT_NE(pvd.find("file=\"0.1/particles.vtu\""), std::string::npos);
+}
+
+} // namespace
+
+TEST(Restart, ContinuedRunEqualsStraightRunExactly) {
+    expectContinuedRunEqualsStraightRun("IC0");
+}
+
+// A multigrid setup kept across steps (setupInterval) is dropped at every written time, so the
+// continued run, which starts with a new one, repeats the straight run's solves. A coarse size
+// that gives this small case several levels, so that there is a setup to keep, and an interval
+// at which the straight run would keep one across the written step (without the drop this
+// test fails: checked).
+TEST(Restart, ContinuedRunEqualsStraightRunWithAKeptMultigridSetup) {
+    expectContinuedRunEqualsStraightRun(
+        "{type: smoothedAggregation, coarseSize: 20, setupInterval: 5}");
 }
 
 TEST(BlowUp, TimeStepFarAboveCourantStopsWithExitCode3) {

@@ -97,6 +97,27 @@ TEST(ParticleSet, KeepTakesTheOthersOutOfEveryField) {
     EXPECT_EQ(set.size(), 0u);
 }
 
+// The layout version tells a preconditioner whether index i is still the same particle: it
+// stays through appends and field changes and changes with every renumbering; sets differ.
+TEST(ParticleSet, LayoutVersionChangesWithEveryRenumbering) {
+    auto set = numberedSet(4);
+    EXPECT_NE(set.layoutVersion(), numberedSet(4).layoutVersion());
+    const auto initial = set.layoutVersion();
+    set.add(ParticleKind::fluid, Vector<3>::Zero());
+    set.pressure()[0] = 5.0;
+    EXPECT_EQ(set.layoutVersion(), initial);
+    const std::array<Index, 5> order{0, 1, 2, 3, 4};
+    set.reorder(order);
+    const auto reordered = set.layoutVersion();
+    EXPECT_NE(reordered, initial);
+    const std::array<Index, 3> wrongSize{0, 1, 2};
+    EXPECT_THROW(set.reorder(wrongSize), Error);
+    EXPECT_EQ(set.layoutVersion(), reordered);
+    const std::array<Index, 2> kept{1, 3};
+    set.keep(kept);
+    EXPECT_NE(set.layoutVersion(), reordered);
+}
+
 TEST(ParticleKind, StoredValuesAreStable) {
     // The values are written to VTU files: changing them would misread old output.
     EXPECT_EQ(static_cast<int>(ParticleKind::fluid), 0);

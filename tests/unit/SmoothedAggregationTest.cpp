@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <gtest/gtest.h>
 #include <random>
@@ -89,6 +90,37 @@ TEST_F(SmoothedAggregationTest, SparseProductAndTransposeMatchDenseOnes) {
             }
         }
     }
+}
+
+// The kept setup's renumbering kernels against dense selections: rows picked (-1: an empty
+// row) and columns renamed (-1: dropped), increasing, so rows stay sorted.
+TEST_F(SmoothedAggregationTest, GatherRowsAndRenumberColumnsMatchDenseSelections) {
+    const SparseMatrix X = randomSparse(40, 30, 0.2, 3);
+    const Eigen::MatrixXd dense(X);
+    const std::vector<std::int32_t> rowOf = {5, -1, 0, 39, 7, -1, 12};
+    CsrMatrix rows;
+    gatherRows(CsrView::of(X), rowOf, rows);
+    ASSERT_EQ(rows.rows, 7);
+    ASSERT_EQ(rows.cols, 30);
+    const Eigen::MatrixXd gathered = denseOf(rows);
+    for (std::size_t i = 0; i < rowOf.size(); ++i) {
+        const Eigen::VectorXd expected = rowOf[i] < 0 ? Eigen::VectorXd::Zero(30).eval()
+                                                      : dense.row(rowOf[i]).transpose().eval();
+        EXPECT_EQ((gathered.row(static_cast<Eigen::Index>(i)).transpose() - expected).norm(), 0.0);
+    }
+    std::vector<std::int32_t> newColumn(30, -1);
+    int columns = 0;
+    for (int c = 0; c < 30; c += 3) {
+        newColumn[static_cast<std::size_t>(c)] = columns++;
+    }
+    CsrMatrix renamed;
+    renumberColumns(CsrView::of(X), newColumn, columns, renamed);
+    ASSERT_EQ(renamed.cols, columns);
+    const Eigen::MatrixXd kept = denseOf(renamed);
+    for (int c = 0; c < 30; c += 3) {
+        EXPECT_EQ((kept.col(newColumn[static_cast<std::size_t>(c)]) - dense.col(c)).norm(), 0.0);
+    }
+    EXPECT_EQ(renamed.nonZeros(), static_cast<int>((kept.array() != 0.0).count()));
 }
 
 // Every unknown in exactly one aggregate, aggregates about 3 x 3 on the tank's lattice (the
@@ -304,16 +336,18 @@ TEST_F(SmoothedAggregationTest, DictionaryDefaultsMapFormAndBadKeys) {
     EXPECT_EQ(d.eigenvalueRatio, 4.0);
     EXPECT_EQ(d.coarseSize, 200);
     EXPECT_EQ(d.maxLevels, 12);
+    EXPECT_EQ(d.setupInterval, 3);
     const auto byMap =
         solverFrom("{type: PCG, preconditioner: {type: smoothedAggregation, "
                    "strongThreshold: 0.1, degree: 3, eigenvalueRatio: 10, coarseSize: 50, "
-                   "maxLevels: 4}}");
+                   "maxLevels: 4, setupInterval: 5}}");
     const auto& s = saOf(*byMap).settings();
     EXPECT_EQ(s.strongThreshold, 0.1);
     EXPECT_EQ(s.degree, 3);
     EXPECT_EQ(s.eigenvalueRatio, 10.0);
     EXPECT_EQ(s.coarseSize, 50);
     EXPECT_EQ(s.maxLevels, 4);
+    EXPECT_EQ(s.setupInterval, 5);
 
     const auto expectError = [](const std::string& coeffs, const std::vector<std::string>& parts) {
         const std::string message = mps::test::solverErrorOf(
@@ -329,6 +363,7 @@ TEST_F(SmoothedAggregationTest, DictionaryDefaultsMapFormAndBadKeys) {
     expectError("degree: 0", {"preconditioner.degree", ">= 1"});
     expectError("coarseSize: 0", {"preconditioner.coarseSize", ">= 1"});
     expectError("eigenvalueRatio: 1", {"preconditioner.eigenvalueRatio", "> 1"});
+    expectError("setupInterval: 0", {"preconditioner.setupInterval", ">= 1"});
     expectError("maxLevels: 2.5", {"preconditioner.maxLevels", "2.5"});
     expectError("degre: 2", {"degre", "degree"});
 }
@@ -365,4 +400,132 @@ TEST_F(SmoothedAggregationTest, BadMatrixAndApplyBeforeUpdateAreErrors) {
     bad.coeffRef(3, 3) = -1.0;
     EXPECT_THROW(M.update(bad), Error);
     EXPECT_THROW(M.apply(r, z), Error);
+}
+
+namespace {
+
+// The rows and columns `keep` of A with each off-diagonal entry changed by up to `change` of
+// itself, symmetrically, and the diagonal by as much, so that row sums stay (still SPD): the
+// matrix of a later step, the particles moved, whose unknowns are the particles `keep` of A's.
+SparseMatrix principal(const SparseMatrix& A, const std::vector<Index>& keep, double change) {
+    std::vector<int> at(static_cast<std::size_t>(A.rows()), -1);
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+        at[static_cast<std::size_t>(keep[k])] = static_cast<int>(k);
+    }
+    std::vector<Eigen::Triplet<double>> entries;
+    std::vector<double> diagonal(keep.size(), 0.0);
+    for (int i = 0; i < A.outerSize(); ++i) {
+        for (SparseMatrix::InnerIterator it(A, i); it; ++it) {
+            const int r = at[static_cast<std::size_t>(it.row())];
+            const int c = at[static_cast<std::size_t>(it.col())];
+            if (r < 0 || c < 0) {
+                continue;
+            }
+            if (r == c) {
+                diagonal[static_cast<std::size_t>(r)] += it.value();
+                continue;
+            }
+            const double delta = change * std::sin(static_cast<double>(it.row() + it.col()));
+            entries.emplace_back(r, c, it.value() * (1.0 + delta));
+            diagonal[static_cast<std::size_t>(r)] -= it.value() * delta;
+        }
+    }
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+        entries.emplace_back(static_cast<int>(k), static_cast<int>(k), diagonal[k]);
+    }
+    SparseMatrix M(static_cast<Eigen::Index>(keep.size()), static_cast<Eigen::Index>(keep.size()));
+    M.setFromTriplets(entries.begin(), entries.end());
+    M.makeCompressed();
+    return M;
+}
+
+// The particles 0..n-1 but every `stride`-th from `first` on.
+std::vector<Index> allBut(Index n, Index first, Index stride) {
+    std::vector<Index> keep;
+    for (Index i = 0; i < n; ++i) {
+        if (i < first || (i - first) % stride != 0) {
+            keep.push_back(i);
+        }
+    }
+    return keep;
+}
+
+} // namespace
+
+// setupInterval 3: the second and third solves of the same particles keep the first setup's
+// coarse levels, though their matrices differ and particles joined and left the unknowns (as the
+// free surface moves); the answers are CHOLMOD's, the preconditioner stays SPD, and the fourth
+// solve builds anew. Another layout, a missing identity or a written time build anew too.
+TEST_F(SmoothedAggregationTest, KeptSetupServesLaterMatricesOfTheSameParticles) {
+    const SparseMatrix A = tankMatrix(40, 30);
+    const auto n = static_cast<Index>(A.rows());
+    const std::vector<Index> first = allBut(n, 5, 151);   // 1 in 151 unknowns on the surface
+    const std::vector<Index> second = allBut(n, 50, 167); // other ones
+    const std::vector<SparseMatrix> steps = {principal(A, first, 0.0), principal(A, second, 0.1),
+                                             principal(A, first, 0.2)};
+    const std::vector<const std::vector<Index>*> particles = {&first, &second, &first};
+    const auto solver = solverFrom("{type: PCG, preconditioner: {type: smoothedAggregation, "
+                                   "setupInterval: 3}, tolerance: 1e-10, maxIter: 200}");
+    const auto& sa = saOf(*solver);
+    const auto solve = [&](std::size_t s, std::uint64_t layout) {
+        solver->identifyUnknowns({*particles[s], layout, static_cast<std::size_t>(n)});
+        const Eigen::VectorXd b = randomVector(steps[s].rows(), 7 + static_cast<unsigned>(s));
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(steps[s].rows());
+        const SolverPerformance perf = solver->solve(steps[s], b, x);
+        Eigen::VectorXd reference = Eigen::VectorXd::Zero(steps[s].rows());
+        solverFrom("{type: cholmod}")->solve(steps[s], b, reference);
+        EXPECT_TRUE(perf.converged) << s;
+        EXPECT_LT((x - reference).norm(), 1e-6 * reference.norm()) << s;
+        return perf.iterations;
+    };
+    const int fresh = solve(0, 1);
+    EXPECT_EQ(sa.setups(), 1);
+    const int kept = solve(1, 1);
+    solve(2, 1);
+    EXPECT_EQ(sa.setups(), 1);
+    std::printf("    %d iterations on a new setup, %d on the kept one\n", fresh, kept);
+    EXPECT_LE(kept, 2 * fresh);
+    solve(1, 1);
+    EXPECT_EQ(sa.setups(), 2) << "three solves on a setup, then a new one";
+    solve(0, 2);
+    EXPECT_EQ(sa.setups(), 3) << "another layout";
+    solver->dropKeptSetup();
+    solve(1, 2);
+    EXPECT_EQ(sa.setups(), 4) << "a written time";
+    const Eigen::VectorXd b = randomVector(steps[0].rows(), 3);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(steps[0].rows());
+    solver->solve(steps[0], b, x);
+    EXPECT_EQ(sa.setups(), 5) << "a solve without identity";
+
+    // Too many unknowns came and went (1 in 10): a new setup.
+    solve(0, 3);
+    const std::vector<Index> many = allBut(n, 0, 10);
+    const SparseMatrix changed = principal(A, many, 0.0);
+    solver->identifyUnknowns({many, 3, static_cast<std::size_t>(n)});
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(changed.rows());
+    EXPECT_TRUE(solver->solve(changed, randomVector(changed.rows(), 4), y).converged);
+    EXPECT_EQ(sa.setups(), 7);
+}
+
+// The kept setup's preconditioner for the later matrix is symmetric positive definite (the
+// V-cycle with the new finest matrix and the kept coarse levels), as CG needs.
+TEST_F(SmoothedAggregationTest, KeptSetupIsSymmetricPositiveDefinite) {
+    const SparseMatrix A = tankMatrix(12, 8);
+    const auto n = static_cast<Index>(A.rows());
+    const std::vector<Index> first = allBut(n, 20, n); // particle 20 on the surface
+    const std::vector<Index> second = allBut(n, n, 1); // and then not: no coarse correction
+    SmoothedAggregationPreconditioner M(SmoothedAggregationPreconditioner::Settings::read(
+        Dictionary::fromString("{coarseSize: 4, setupInterval: 2}", "test")));
+    M.identify({first, 1, static_cast<std::size_t>(n)});
+    M.update(principal(A, first, 0.0));
+    const SparseMatrix later = principal(A, second, 0.2);
+    M.identify({second, 1, static_cast<std::size_t>(n)});
+    const Eigen::MatrixXd inverse = mps::test::denseInverse(M, later);
+    EXPECT_EQ(M.setups(), 1);
+    EXPECT_GE(M.levels(), 3);
+    EXPECT_LT((inverse - inverse.transpose()).norm(), 1e-12 * inverse.norm());
+    const Eigen::VectorXd eigenvalues =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (inverse + inverse.transpose()))
+            .eigenvalues();
+    EXPECT_GT(eigenvalues.minCoeff(), 1e-6 * eigenvalues.maxCoeff());
 }
