@@ -29,11 +29,7 @@ void Aggregation::build(const CsrView& A, const std::vector<double>& diagonal, d
         }
         filtered.outer[i + 1] = count;
     });
-    for (std::size_t i = 0; i < n; ++i) {
-        filtered.outer[i + 1] += filtered.outer[i];
-    }
-    resizeWithSlack(filtered.col, static_cast<std::size_t>(filtered.outer[n]));
-    resizeWithSlack(filtered.val, static_cast<std::size_t>(filtered.outer[n]));
+    filtered.allocateFromRowCounts();
     parallelFor(n, [&](std::size_t i) {
         auto at = static_cast<std::size_t>(filtered.outer[i]);
         double lumped = 0.0; // the weak connections, added to the diagonal

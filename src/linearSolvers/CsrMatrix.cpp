@@ -12,6 +12,15 @@ CsrView CsrMatrix::view() const {
     return {outer.data(), col.data(), val.data(), rows, cols};
 }
 
+void CsrMatrix::allocateFromRowCounts() {
+    const auto n = static_cast<std::size_t>(rows);
+    for (std::size_t i = 0; i < n; ++i) {
+        outer[i + 1] += outer[i];
+    }
+    resizeWithSlack(col, static_cast<std::size_t>(outer[n]));
+    resizeWithSlack(val, static_cast<std::size_t>(outer[n]));
+}
+
 void multiply(const CsrView& X, const CsrView& Y, CsrMatrix& C, ProductScratch& scratch) {
     const int rows = X.rows;
     scratch.threads.resize(static_cast<std::size_t>(threadCount()));
@@ -133,12 +142,11 @@ void gatherRows(const CsrView& X, std::span<const std::int32_t> rowOf, CsrMatrix
     Y.cols = X.cols;
     Y.outer.resize(m + 1);
     Y.outer[0] = 0;
-    for (std::size_t i = 0; i < m; ++i) {
+    parallelFor(m, [&](std::size_t i) {
         const std::int32_t r = rowOf[i];
-        Y.outer[i + 1] = Y.outer[i] + (r < 0 ? 0 : X.outer[r + 1] - X.outer[r]);
-    }
-    resizeWithSlack(Y.col, static_cast<std::size_t>(Y.outer[m]));
-    resizeWithSlack(Y.val, static_cast<std::size_t>(Y.outer[m]));
+        Y.outer[i + 1] = r < 0 ? 0 : X.outer[r + 1] - X.outer[r];
+    });
+    Y.allocateFromRowCounts();
     parallelFor(m, [&](std::size_t i) {
         const std::int32_t r = rowOf[i];
         if (r >= 0) {
@@ -162,11 +170,7 @@ void renumberColumns(const CsrView& X, std::span<const std::int32_t> newColumn, 
         }
         Y.outer[i + 1] = kept;
     });
-    for (std::size_t i = 0; i < rows; ++i) {
-        Y.outer[i + 1] += Y.outer[i];
-    }
-    resizeWithSlack(Y.col, static_cast<std::size_t>(Y.outer[rows]));
-    resizeWithSlack(Y.val, static_cast<std::size_t>(Y.outer[rows]));
+    Y.allocateFromRowCounts();
     parallelFor(rows, [&](std::size_t i) {
         auto at = static_cast<std::size_t>(Y.outer[i]);
         for (int p = X.outer[i]; p < X.outer[i + 1]; ++p) {

@@ -73,6 +73,9 @@ struct CsrMatrix {
 
     CsrView view() const;
     int nonZeros() const { return rows == 0 ? 0 : outer[static_cast<std::size_t>(rows)]; }
+    //- With outer[i + 1] holding row i's entry count (outer[0] = 0): the row offsets, and col
+    //  and val sized for them (their growth slack kept).
+    void allocateFromRowCounts();
 };
 
 //- C = X Y (Gustavson's row-by-row product with a dense accumulator per thread, one pass). Each

@@ -65,6 +65,15 @@ Eigen::MatrixXd denseOf(const CsrMatrix& M) {
     return D;
 }
 
+// M^-1 formed column by column: symmetric to 1e-12 and positive definite, as CG needs.
+void expectSymmetricPositiveDefinite(const Eigen::MatrixXd& inverse) {
+    EXPECT_LT((inverse - inverse.transpose()).norm(), 1e-12 * inverse.norm());
+    const Eigen::VectorXd eigenvalues =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (inverse + inverse.transpose()))
+            .eigenvalues();
+    EXPECT_GT(eigenvalues.minCoeff(), 1e-6 * eigenvalues.maxCoeff());
+}
+
 class SmoothedAggregationTest : public mps::test::QuietLogTest {};
 
 } // namespace
@@ -251,11 +260,7 @@ TEST_F(SmoothedAggregationTest, IsSymmetricPositiveDefinite) {
             Dictionary::fromString("{coarseSize: 4, " + coeffs + "}", "test")));
         const Eigen::MatrixXd inverse = mps::test::denseInverse(M, A);
         EXPECT_GE(M.levels(), 3);
-        EXPECT_LT((inverse - inverse.transpose()).norm(), 1e-12 * inverse.norm());
-        const Eigen::VectorXd eigenvalues =
-            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (inverse + inverse.transpose()))
-                .eigenvalues();
-        EXPECT_GT(eigenvalues.minCoeff(), 1e-6 * eigenvalues.maxCoeff());
+        expectSymmetricPositiveDefinite(inverse);
     }
 }
 
@@ -523,9 +528,5 @@ TEST_F(SmoothedAggregationTest, KeptSetupIsSymmetricPositiveDefinite) {
     const Eigen::MatrixXd inverse = mps::test::denseInverse(M, later);
     EXPECT_EQ(M.setups(), 1);
     EXPECT_GE(M.levels(), 3);
-    EXPECT_LT((inverse - inverse.transpose()).norm(), 1e-12 * inverse.norm());
-    const Eigen::VectorXd eigenvalues =
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (inverse + inverse.transpose()))
-            .eigenvalues();
-    EXPECT_GT(eigenvalues.minCoeff(), 1e-6 * eigenvalues.maxCoeff());
+    expectSymmetricPositiveDefinite(inverse);
 }
