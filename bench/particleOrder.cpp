@@ -68,7 +68,8 @@ Row run(const fs::path& dir, const std::string& label) {
     const double s = 1.0 / std::max(1, row.steps);
     row.iterations = static_cast<double>(simulation.pressureIterations()) * s;
     row.perStep = {t.search * s,        t.explicitStep * s, t.pressureAssembly * s,
-                   t.pressureSolve * s, t.correction * s,   t.other * s};
+                   t.pressureSolve * s, t.correction * s,   t.other * s,
+                   t.output * s};
     return row;
 }
 
@@ -101,15 +102,15 @@ std::string stageCells(const mps::StageTimes& t) {
     const auto cell = [total](double part) {
         return fmt::format("{:.3g} ({:.0f}%)", 1e3 * part, 100.0 * part / total);
     };
-    return fmt::format("{:.3g} | {} | {} | {} | {} | {} | {}", 1e3 * total, cell(t.search),
+    return fmt::format("{:.3g} | {} | {} | {} | {} | {} | {} | {}", 1e3 * total, cell(t.search),
                        cell(t.explicitStep), cell(t.pressureAssembly), cell(t.pressureSolve),
-                       cell(t.correction), cell(t.other));
+                       cell(t.correction), cell(t.other), cell(t.output));
 }
 
 void printRows(const std::vector<Row>& rows) {
     std::cout << "| order | steps | PPE iterations/step | ms/step | search | explicit | PPE "
-                 "assembly | PPE solve | correction | other |\n";
-    std::cout << "|---|---|---|---|---|---|---|---|---|---|\n";
+                 "assembly | PPE solve | correction | other | output |\n";
+    std::cout << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
         std::cout << fmt::format("| {} | {} | {:.1f} | {} |\n", r.label, r.steps, r.iterations,
                                  stageCells(r.perStep));

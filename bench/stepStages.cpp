@@ -116,7 +116,8 @@ StageRow runCase(const fs::path& dir, int divisions) {
     const auto& t = simulation.stageTimes();
     const double s = row.steps > 0 ? 1.0 / row.steps : 0.0;
     row.perStep = {t.search * s,        t.explicitStep * s, t.pressureAssembly * s,
-                   t.pressureSolve * s, t.correction * s,   t.other * s};
+                   t.pressureSolve * s, t.correction * s,   t.other * s,
+                   t.output * s};
     row.peakBytes = peakBytes;
     return row;
 }
@@ -277,8 +278,8 @@ int main(int argc, char** argv) {
         std::cout
             << "| spacing | particles (fluid) | threads | steps | ms/step | speed-up | fluid "
                "particle-steps/s | peak memory [B/particle] | search | explicit | PPE assembly "
-               "| PPE solve | correction | other |\n";
-        std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "| PPE solve | correction | other | output |\n";
+        std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const auto& r : stages) {
             double oneThread = std::numeric_limits<double>::quiet_NaN();
             for (const auto& q : stages) {
@@ -291,14 +292,14 @@ int main(int argc, char** argv) {
             const auto cell = [total](double part) {
                 return fmt::format("{:.3g} ({:.0f}%)", 1e3 * part, 100.0 * part / total);
             };
-            std::cout << fmt::format("| L/{} | {} ({}) | {} | {} | {:.3g} | {:.2f} | {:.3g} | "
-                                     "{:.0f} | {} | {} | {} | {} | {} | {} |\n",
-                                     r.divisions, r.particles, r.fluid, r.threads, r.steps,
-                                     1e3 * total, oneThread / total,
-                                     static_cast<double>(r.fluid) / total,
-                                     r.peakBytes / static_cast<double>(r.particles), cell(t.search),
-                                     cell(t.explicitStep), cell(t.pressureAssembly),
-                                     cell(t.pressureSolve), cell(t.correction), cell(t.other));
+            std::cout << fmt::format(
+                "| L/{} | {} ({}) | {} | {} | {:.3g} | {:.2f} | {:.3g} | "
+                "{:.0f} | {} | {} | {} | {} | {} | {} | {} |\n",
+                r.divisions, r.particles, r.fluid, r.threads, r.steps, 1e3 * total,
+                oneThread / total, static_cast<double>(r.fluid) / total,
+                r.peakBytes / static_cast<double>(r.particles), cell(t.search),
+                cell(t.explicitStep), cell(t.pressureAssembly), cell(t.pressureSolve),
+                cell(t.correction), cell(t.other), cell(t.output));
         }
         if (solves.empty()) {
             return 0;

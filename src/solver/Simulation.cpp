@@ -287,9 +287,10 @@ void Simulation<Dim>::writeStatus(Status status, const std::string& reason,
             const auto& t = stageTimes_;
             out << fmt::format("millisecondsPerStep: {{search: {:.4g}, explicit: {:.4g}, "
                                "pressureAssembly: {:.4g}, pressureSolve: {:.4g}, correction: "
-                               "{:.4g}, other: {:.4g}, total: {:.4g}}}\n",
+                               "{:.4g}, other: {:.4g}, output: {:.4g}, total: {:.4g}}}\n",
                                ms(t.search), ms(t.explicitStep), ms(t.pressureAssembly),
-                               ms(t.pressureSolve), ms(t.correction), ms(t.other), ms(t.total()));
+                               ms(t.pressureSolve), ms(t.correction), ms(t.other), ms(t.output),
+                               ms(t.total()));
         }
         if (!out) {
             throw Error("cannot write the solver status");
@@ -460,6 +461,7 @@ int Simulation<Dim>::run() {
         if ((step - startStep_) % control_.logInterval == 0 || atWrite) {
             logStep(step, stepDt, maxSpeed, report);
         }
+        stageTimes_.other += stepClock.lap() - report.stages.total();
         if (atWrite) {
             write(time_, step, dt);
             Log::info("wrote time {}", timeName(time_, control_.writePrecision));
@@ -467,7 +469,7 @@ int Simulation<Dim>::run() {
                 nextWrite = static_cast<double>(++writeIndex) * control_.writeInterval;
             }
         }
-        stageTimes_.other += stepClock.lap() - report.stages.total();
+        stageTimes_.output += stepClock.lap();
         if (StopSignal::requested()) {
             if (!atWrite) {
                 write(time_, step, dt);

@@ -14,10 +14,12 @@ struct StageTimes {
     double pressureAssembly = 0.0; // n*, free surface, source, matrix, enclosed clusters
     double pressureSolve = 0.0;    // the linear solver
     double correction = 0.0;       // pressure gradient and the velocity/position correction
-    double other = 0.0;
+    double other = 0.0;            // time step, blow-up checks, function objects, the log
+    double output = 0.0;           // written times (particles, collection, restart record)
 
     double total() const {
-        return search + explicitStep + pressureAssembly + pressureSolve + correction + other;
+        return search + explicitStep + pressureAssembly + pressureSolve + correction + other +
+               output;
     }
     StageTimes& operator+=(const StageTimes& more) {
         search += more.search;
@@ -26,6 +28,7 @@ struct StageTimes {
         pressureSolve += more.pressureSolve;
         correction += more.correction;
         other += more.other;
+        output += more.output;
         return *this;
     }
     //- "search 21% | explicit 6% | ..." for the log.

@@ -210,20 +210,22 @@ TEST(SolverStatus, RecordsStepsAndStageTimes) {
     const int steps = simulation.stepsRun();
     ASSERT_GT(steps, 0);
     const auto& t = simulation.stageTimes();
-    for (const double part :
-         {t.search, t.explicitStep, t.pressureAssembly, t.pressureSolve, t.correction, t.other}) {
+    for (const double part : {t.search, t.explicitStep, t.pressureAssembly, t.pressureSolve,
+                              t.correction, t.other, t.output}) {
         EXPECT_GE(part, 0.0);
     }
-    // Every step searches twice and solves once: neither can take zero time.
+    // Every step searches twice and solves once: neither can take zero time; the run wrote its
+    // end time.
     EXPECT_GT(t.search, 0.0);
     EXPECT_GT(t.pressureSolve, 0.0);
+    EXPECT_GT(t.output, 0.0);
 
     const auto status = Dictionary::fromFile(c.dir() / "postProcessing/solverStatus/0/status.yaml");
     EXPECT_EQ(status.get<int>("steps"), steps);
     const auto perStep = status.subDict("millisecondsPerStep");
     double sum = 0.0;
-    for (const char* stage :
-         {"search", "explicit", "pressureAssembly", "pressureSolve", "correction", "other"}) {
+    for (const char* stage : {"search", "explicit", "pressureAssembly", "pressureSolve",
+                              "correction", "other", "output"}) {
         sum += perStep.get<double>(stage);
     }
     // The file rounds to four significant digits.
