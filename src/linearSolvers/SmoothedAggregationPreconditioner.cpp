@@ -106,6 +106,11 @@ bool SmoothedAggregationPreconditioner::refreshFinest(const SparseMatrix& A) {
     });
     const auto kept = static_cast<std::size_t>(std::count_if(
         currentIndexOf_.begin(), currentIndexOf_.end(), [](Index k) { return k >= 0; }));
+    const auto mapped = static_cast<std::size_t>(
+        std::count_if(setupIndexOf_.begin(), setupIndexOf_.end(), [](Index j) { return j >= 0; }));
+    if (mapped != kept) {
+        return false; // two unknowns of one particle: not an identity to map by
+    }
     // Particles that joined or left the unknowns (the free surface moves) since the setup: a few
     // near the surface; many would leave the kept aggregates a poor coarse space.
     if (((m - kept) + (setupRows - kept)) * maxChangedFraction > setupRows) {

@@ -510,6 +510,15 @@ TEST_F(SmoothedAggregationTest, KeptSetupServesLaterMatricesOfTheSameParticles) 
     Eigen::VectorXd y = Eigen::VectorXd::Zero(changed.rows());
     EXPECT_TRUE(solver->solve(changed, randomVector(changed.rows(), 4), y).converged);
     EXPECT_EQ(sa.setups(), 7);
+
+    // An identity that gives two unknowns one particle is none to map by: a new setup.
+    solve(0, 4);
+    std::vector<Index> twice = first;
+    twice[1] = twice[0];
+    solver->identifyUnknowns({twice, 4, static_cast<std::size_t>(n)});
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(steps[0].rows());
+    EXPECT_TRUE(solver->solve(steps[0], randomVector(steps[0].rows(), 5), z).converged);
+    EXPECT_EQ(sa.setups(), 9);
 }
 
 // The kept setup's preconditioner for the later matrix is symmetric positive definite (the

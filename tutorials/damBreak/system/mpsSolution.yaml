@@ -8,7 +8,8 @@ pressure:
     type: PCG              # jacobi (eq 25, "without ICCG") | CG | PCG | cholmod (eqs 26-29)
     preconditioner: IC0    # zero-fill incomplete Cholesky: PCG + IC0 = ICCG (DIC: diagonal-only)
                            # | AMG (hypre BoomerAMG V-cycle; or {type: AMG, strongThreshold: 0.5})
-                           # | smoothedAggregation (our multigrid, on every thread)
+                           # | smoothedAggregation (our multigrid, on every thread; or
+                           #   {type: smoothedAggregation, setupInterval: 3}: solves per setup)
                            # | diagonal | none
     tolerance: 1.0e-8
     relTol: 0
