@@ -1,6 +1,7 @@
 #include "neighbourSearch/CellList.hpp"
 
 #include "core/Error.hpp"
+#include "core/Parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -78,28 +79,55 @@ CellList<Dim>::CellList(double minCellSize, double maxCellsPerParticle,
 
 template <int Dim>
 void CellList<Dim>::checkAndBound(std::span<const Vector<Dim>> x) {
-    Vector<Dim> lo = Vector<Dim>::Constant(std::numeric_limits<double>::infinity());
-    Vector<Dim> hi = -lo;
-    std::array<std::size_t, Dim> loAt{};
-    std::array<std::size_t, Dim> hiAt{};
-    for (std::size_t i = 0; i < x.size(); ++i) {
+    // Bounds per block of points in parallel, then the blocks in order: the same extremes, and
+    // the same (first) particles named in the errors, as one scan in index order.
+    struct Bounds {
+        Vector<Dim> lo = Vector<Dim>::Constant(std::numeric_limits<double>::infinity());
+        Vector<Dim> hi = Vector<Dim>::Constant(-std::numeric_limits<double>::infinity());
+        std::array<std::size_t, Dim> loAt{};
+        std::array<std::size_t, Dim> hiAt{};
+    };
+    const std::size_t blocks = (x.size() + sumBlock - 1) / sumBlock;
+    std::vector<Bounds> blockBounds(blocks);
+    parallelForBlocks(blocks, [&](std::size_t b) {
+        Bounds& bounds = blockBounds[b];
+        for (std::size_t i = b * sumBlock; i < std::min(x.size(), (b + 1) * sumBlock); ++i) {
+            for (int d = 0; d < Dim; ++d) {
+                const double v = x[i][d];
+                if (!std::isfinite(v)) {
+                    throw Error(fmt::format("neighbour search: particle {} has a non-finite "
+                                            "position {}; the run has blown up or the input is "
+                                            "corrupt",
+                                            i, formatPoint<Dim>(x[i])));
+                }
+                if (v < bounds.lo[d]) {
+                    bounds.lo[d] = v;
+                    bounds.loAt[d] = i;
+                }
+                if (v > bounds.hi[d]) {
+                    bounds.hi[d] = v;
+                    bounds.hiAt[d] = i;
+                }
+            }
+        }
+    });
+    Bounds all;
+    for (const Bounds& bounds : blockBounds) {
         for (int d = 0; d < Dim; ++d) {
-            const double v = x[i][d];
-            if (!std::isfinite(v)) {
-                throw Error(fmt::format("neighbour search: particle {} has a non-finite position "
-                                        "{}; the run has blown up or the input is corrupt",
-                                        i, formatPoint<Dim>(x[i])));
+            if (bounds.lo[d] < all.lo[d]) {
+                all.lo[d] = bounds.lo[d];
+                all.loAt[d] = bounds.loAt[d];
             }
-            if (v < lo[d]) {
-                lo[d] = v;
-                loAt[d] = i;
-            }
-            if (v > hi[d]) {
-                hi[d] = v;
-                hiAt[d] = i;
+            if (bounds.hi[d] > all.hi[d]) {
+                all.hi[d] = bounds.hi[d];
+                all.hiAt[d] = bounds.hiAt[d];
             }
         }
     }
+    const Vector<Dim>& lo = all.lo;
+    const Vector<Dim>& hi = all.hi;
+    const std::array<std::size_t, Dim>& loAt = all.loAt;
+    const std::array<std::size_t, Dim>& hiAt = all.hiAt;
     origin_ = lo;
     for (int d = 0; d < Dim; ++d) {
         const auto k = static_cast<std::size_t>(d);
@@ -150,8 +178,7 @@ void CellList<Dim>::bin(std::span<const Vector<Dim>> x) {
     }
     checkAndBound(x);
 
-    // Independent per point (parallelisable).
-    for (std::size_t i = 0; i < n; ++i) {
+    parallelFor(n, [&](std::size_t i) {
         for (int d = 0; d < Dim; ++d) {
             const double cell = std::floor((x[i][d] - origin_[d]) / cellWidth_[d]);
             if (periodicity_.along(d)) {
@@ -164,7 +191,7 @@ void CellList<Dim>::bin(std::span<const Vector<Dim>> x) {
                     std::clamp(static_cast<std::int32_t>(cell), std::int32_t{0}, axisCells_[d] - 1);
             }
         }
-    }
+    });
 
     double gridCells = 1.0;
     for (int d = 0; d < Dim; ++d) {
@@ -180,12 +207,12 @@ void CellList<Dim>::bin(std::span<const Vector<Dim>> x) {
         sortSparse();
     }
 
-    // Independent per slot (parallelisable).
-    for (std::size_t k = 0; k < n; ++k) {
+    // order_ is a permutation: each slot writes its own point's slotOf_.
+    parallelFor(n, [&](std::size_t k) {
         const auto i = static_cast<std::size_t>(order_[k]);
         slotOf_[i] = static_cast<Index>(k);
         sortedX_[k] = x[i];
-    }
+    });
 }
 
 template <int Dim>
@@ -194,9 +221,9 @@ void CellList<Dim>::sortDense(std::size_t cellCount) {
     sparseCells_.clear();
     flat_.resize(n);
     cellStart_.assign(cellCount + 1, 0);
-    // Counting sort. Count pass (parallelisable with per-thread histograms).
+    // Counting sort: the cells in parallel, the count and the (stable) fill in index order.
+    parallelFor(n, [&](std::size_t i) { flat_[i] = flatIndex(coords_[i]); });
     for (std::size_t i = 0; i < n; ++i) {
-        flat_[i] = flatIndex(coords_[i]);
         ++cellStart_[flat_[i] + 1];
     }
     // Exclusive prefix sum: cellStart_[c] = first slot of cell c.

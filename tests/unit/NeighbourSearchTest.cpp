@@ -1,6 +1,7 @@
 #include "neighbourSearch/NeighbourSearch.hpp"
 
 #include "core/Error.hpp"
+#include "core/Parallel.hpp"
 
 #include <algorithm>
 #include <array>
@@ -429,6 +430,26 @@ TEST(NeighbourSearch, NonFinitePositionIsAnError) {
     EXPECT_NE(errorOf<3>(y, 1.0).find("particle 7"), std::string::npos);
     NeighbourSearch<3> search(1.0);
     EXPECT_THROW(search.cellOrder(y), mps::Error);
+}
+
+// The bounds are found per block of points on the threads: with several blocks and two threads
+// the error still names the lowest bad particle, and the spread error the first extreme one.
+TEST(NeighbourSearch, ErrorsNameTheFirstParticleOnTwoThreads) {
+    const int threads = mps::threadCount();
+    mps::setThreadCount(2);
+    auto x = randomCloud<2>(20000, 50.0, 5);
+    x[15000][0] = std::numeric_limits<double>::quiet_NaN();
+    x[9000][1] = std::numeric_limits<double>::infinity();
+    x[12000][1] = std::numeric_limits<double>::quiet_NaN();
+    const std::string nanMessage = errorOf<2>(x, 1.0);
+    auto far = randomCloud<2>(20000, 50.0, 6);
+    far[17000] = Vector<2>(0.0, 1.0e10);
+    far[11000] = Vector<2>(0.0, 1.0e10); // the same extreme: the first is named
+    const std::string spreadMessage = errorOf<2>(far, 1.0);
+    mps::setThreadCount(threads);
+    EXPECT_NE(nanMessage.find("particle 9000 has a non-finite position"), std::string::npos)
+        << nanMessage;
+    EXPECT_NE(spreadMessage.find("particle 11000"), std::string::npos) << spreadMessage;
 }
 
 TEST(NeighbourSearch, SpreadBeyondTwoToThirtyCellsIsAnError) {
