@@ -1,3 +1,4 @@
+#include "core/Parallel.hpp"
 #include "momentumTransport/MomentumTransportModel.hpp"
 #include "operators/Laplacian.hpp"
 
@@ -28,11 +29,11 @@ public:
         laplacian<Dim>(list, *schemes.kernel, schemes.reLaplacian(), ctx_.laplacianReference,
                        set.velocities(), lap_);
         const auto& kinds = set.kinds();
-        for (std::size_t i = 0; i < set.size(); ++i) {
+        parallelFor(set.size(), [&](std::size_t i) {
             if (kinds[i] == ParticleKind::fluid) {
                 acc[i] += nu_ * lap_[i];
             }
-        }
+        });
     }
 
     double maxViscosity(const ParticleSet<Dim>&) const override { return nu_; }

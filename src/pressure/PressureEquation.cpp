@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "core/Parallel.hpp"
 #include "core/StageClock.hpp"
 #include "operators/ReferenceDensity.hpp"
 
@@ -111,11 +112,11 @@ PressureEquation<Dim>::solve(ParticleSet<Dim>& set, const NeighbourList& list, d
     const auto& p = set.pressure();
     rhs_.resize(static_cast<Eigen::Index>(m));
     x_.resize(static_cast<Eigen::Index>(m));
-    for (std::size_t k = 0; k < m; ++k) {
+    parallelFor(m, [&](std::size_t k) {
         const auto i = static_cast<std::size_t>(particleOf[k]);
         rhs_[static_cast<Eigen::Index>(k)] = b_[i];
         x_[static_cast<Eigen::Index>(k)] = p[i]; // warm start from the previous pressure
-    }
+    });
 
     if (variational_) {
         // J J^T couples every cluster that fluid touches; what neither term reaches gets p = 0.
@@ -139,9 +140,9 @@ PressureEquation<Dim>::solve(ParticleSet<Dim>& set, const NeighbourList& list, d
     auto& pressure = set.pressure();
     const auto unknownOf = matrix_.unknownOf();
     const auto& kinds = set.kinds();
-    for (std::size_t i = 0; i < n; ++i) {
+    parallelFor(n, [&](std::size_t i) {
         if (kinds[i] == ParticleKind::dummy) {
-            continue;
+            return;
         }
         const Index k = unknownOf[i];
         double value = k >= 0 ? x_[k] : 0.0; // free surface: Dirichlet p = 0
@@ -149,7 +150,7 @@ PressureEquation<Dim>::solve(ParticleSet<Dim>& set, const NeighbourList& list, d
             value = std::max(value, 0.0);
         }
         pressure[i] = value;
-    }
+    });
     dummy_.apply(set.positions(), kinds, surface, list, pressure);
 
     if (result.singularClusters != loggedClusters_) {

@@ -61,7 +61,8 @@ ProjectionStep<Dim>::advance(ParticleSet<Dim>& set, double time, double dt, bool
     closure_.correct(set, list_, dt);
 
     // 2. explicit predictor, eqs (22) and (24)
-    acceleration_.assign(n, transport_.g);
+    acceleration_.resize(n);
+    parallelFor(n, [&](std::size_t i) { acceleration_[i] = transport_.g; });
     if (closure_.viscous()) {
         closure_.addViscousAcceleration(set, list_, acceleration_);
     }
