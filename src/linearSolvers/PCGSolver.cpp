@@ -90,6 +90,9 @@ SolverPerformance PCGSolver::solve(const SparseMatrix& A, const Eigen::VectorXd&
         res = sparseOps::residual(A, b, x, r_) / normB;
     }
     perf.iterations = iter;
+    if (M != nullptr) {
+        M->solved(iter);
+    }
     perf.finalResidual = res;
     perf.converged = controls_.converged(res, perf.initialResidual);
     return perf;

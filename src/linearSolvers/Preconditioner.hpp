@@ -30,6 +30,9 @@ public:
     virtual void identify(const UnknownIdentity& /*identity*/) {}
     //- Build anew at the next update: what a run continued from a written time will do.
     virtual void dropKeptSetup() {}
+    //- The iterations PCG took with the last update's preconditioner (a kept setup may judge
+    //  from them whether it still serves).
+    virtual void solved(int /*iterations*/) {}
 
     //- z = M^-1 r for the matrix of the last update(); r and z must not alias.
     virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;

@@ -67,6 +67,14 @@ void SmoothedAggregationPreconditioner::update(const SparseMatrix& A) {
     }
 }
 
+void SmoothedAggregationPreconditioner::solved(int iterations) {
+    if (solvesOnSetup_ == 1) {
+        setupIterations_ = iterations;
+    } else if (solvesOnSetup_ > 1 && iterations > 2 * setupIterations_ + 2) {
+        solvesOnSetup_ = 0; // the matrix has moved too far from the setup's
+    }
+}
+
 bool SmoothedAggregationPreconditioner::rememberSetup(const SparseMatrix& A) {
     const auto m = static_cast<std::size_t>(A.rows());
     if (levelCount_ < 2 || pending_.particleOf.size() != m) {

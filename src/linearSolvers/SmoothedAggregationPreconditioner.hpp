@@ -65,6 +65,9 @@ public:
     void identify(const UnknownIdentity& identity) override;
     //- The next update builds a new setup (a written time: a continued run starts with one).
     void dropKeptSetup() override { solvesOnSetup_ = 0; }
+    //- A kept setup whose solve took more than twice the iterations of its first (and 2 more)
+    //  no longer serves: the next update builds a new one.
+    void solved(int iterations) override;
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override;
     std::string name() const override { return "smoothedAggregation"; }
 
@@ -135,7 +138,8 @@ private:
     bool pendingSet_ = false;
     std::vector<Index> setupUnknownOf_;
     std::uint64_t setupLayout_ = 0;
-    int solvesOnSetup_ = 0; // 0: no setup to keep
+    int solvesOnSetup_ = 0;   // 0: no setup to keep
+    int setupIterations_ = 0; // PCG iterations of the first solve on the kept setup
     long setups_ = 0;
     bool refreshed_ = false;
     std::vector<Index> setupIndexOf_;

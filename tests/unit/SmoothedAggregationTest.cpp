@@ -539,3 +539,33 @@ TEST_F(SmoothedAggregationTest, KeptSetupIsSymmetricPositiveDefinite) {
     EXPECT_GE(M.levels(), 3);
     expectSymmetricPositiveDefinite(inverse);
 }
+
+// A kept setup whose solve took more than twice the iterations of the setup's own (and 2 more)
+// is not kept for the next: a matrix far from the setup's (here the diagonal raised by 30%, as a
+// compressibility term would at a much shorter time step) builds anew before the interval ends.
+TEST_F(SmoothedAggregationTest, KeptSetupThatNoLongerServesIsRebuilt) {
+    const SparseMatrix A = tankMatrix(40, 30);
+    const auto n = static_cast<Index>(A.rows());
+    const std::vector<Index> all = allBut(n, n, 1);
+    SparseMatrix scaled = A;
+    for (Index i = 0; i < n; ++i) {
+        scaled.coeffRef(i, i) *= 1.3;
+    }
+    const SparseMatrix& far = scaled;
+    const auto solver = solverFrom("{type: PCG, preconditioner: {type: smoothedAggregation, "
+                                   "setupInterval: 10}, tolerance: 1e-10, maxIter: 200}");
+    const auto& sa = saOf(*solver);
+    std::vector<int> iterations;
+    for (const SparseMatrix* M : {&A, &far, &far}) {
+        solver->identifyUnknowns({all, 1, static_cast<std::size_t>(n)});
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+        const SolverPerformance perf = solver->solve(*M, randomVector(n, 11), x);
+        EXPECT_TRUE(perf.converged);
+        iterations.push_back(perf.iterations);
+    }
+    std::printf("    %d iterations on the setup, %d on the kept one, %d on the new one\n",
+                iterations[0], iterations[1], iterations[2]);
+    EXPECT_GT(iterations[1], 2 * iterations[0] + 2);
+    EXPECT_EQ(sa.setups(), 2);
+    EXPECT_LE(iterations[2], iterations[0] + 2);
+}
