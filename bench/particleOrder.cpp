@@ -67,9 +67,7 @@ Row run(const fs::path& dir, const std::string& label) {
     const auto& t = simulation.stageTimes();
     const double s = 1.0 / std::max(1, row.steps);
     row.iterations = static_cast<double>(simulation.pressureIterations()) * s;
-    row.perStep = {t.search * s,        t.explicitStep * s, t.pressureAssembly * s,
-                   t.pressureSolve * s, t.correction * s,   t.other * s,
-                   t.output * s};
+    row.perStep = t.scaled(s);
     return row;
 }
 

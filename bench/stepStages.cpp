@@ -115,9 +115,7 @@ StageRow runCase(const fs::path& dir, int divisions) {
     row.steps = simulation.stepsRun();
     const auto& t = simulation.stageTimes();
     const double s = row.steps > 0 ? 1.0 / row.steps : 0.0;
-    row.perStep = {t.search * s,        t.explicitStep * s, t.pressureAssembly * s,
-                   t.pressureSolve * s, t.correction * s,   t.other * s,
-                   t.output * s};
+    row.perStep = t.scaled(s);
     row.peakBytes = peakBytes;
     return row;
 }

@@ -33,7 +33,8 @@ namespace mps {
 //  `eigenvalueRatio` 4 (the Chebyshev interval [lambda_max / 4, lambda_max]: 8 iterations at 1e5
 //  unknowns against 12 with ML's 20, at degree 2), `coarseSize` 200 (unknowns of the coarsest
 //  level), `maxLevels` 12, `setupInterval` 3 (a setup's coarse levels serve up to 3 solves of the
-//  same particles: 6 to 10% less time per step; docs/numerics.md "Setup reuse").
+//  same particles: 8 to 17% less time per step on the dam break; docs/numerics.md
+//  "Setup reuse").
 class SmoothedAggregationPreconditioner final : public Preconditioner {
 public:
     struct Settings {

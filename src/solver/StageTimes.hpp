@@ -31,6 +31,12 @@ struct StageTimes {
         output += more.output;
         return *this;
     }
+    //- Every stage times f (per step: f = 1 / steps).
+    StageTimes scaled(double f) const {
+        return {search * f,        explicitStep * f, pressureAssembly * f,
+                pressureSolve * f, correction * f,   other * f,
+                output * f};
+    }
     //- "search 21% | explicit 6% | ..." for the log.
     std::string shares() const;
 };
