@@ -1,10 +1,12 @@
-// The still tank (issue 3): with the standard MPS pair the water starts to move by itself and the
-// motion grows; with the variational projection it dies down (docs/stability.md "The step
-// itself"). tests/cases/hydrostatic at half its size: 0.1 m of water in a 0.1 m tank, l0 = 0.01 m,
-// 1 s, numberDensity source (gamma 0.2), clamp, collisions. The case's stillWater function object
-// reports, during the solve, the largest speed the written fields hold.
+// The still tank (issue 3). First, with the standard MPS pair the water starts to move by itself
+// and the motion grows; with the variational projection it dies down (docs/stability.md "The step
+// itself"): tests/cases/hydrostatic at half its size, 0.1 m of water in a 0.1 m tank, l0 = 0.01 m,
+// 1 s, numberDensity source (gamma 0.2), clamp, collisions, radii 2.1 l0. The case's stillWater
+// function object reports, during the solve, the largest speed the written fields hold. Then the
+// issue's acceptance bounds on the case as it is, with each linear solver (StillTankBounds).
 
 #include "ScratchCase.hpp"
+#include "io/VtuWriter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,20 +83,12 @@ TEST(StillTank, VariationalProjectionKeepsTheWaterStillWhereTheStandardPairDoesN
 
 namespace {
 
-//- The still tank's acceptance (issue 3) with one linear solver: tests/cases/hydrostatic as it
-//  is (0.2 m of water, l0 = 0.01 m, the variational projection with every radius 3.1 l0) run
-//  to 3 s, its stillWater rows (every 10 steps) read back.
 struct StillWaterRow {
     double time, speedRatio, bottomError, rmsError, profileRms;
 };
 
-std::vector<StillWaterRow> stillTank(const std::string& solver) {
-    ScratchCase c(test::sourceDir() / "tests/cases/hydrostatic");
-    c.edit("system/mpsSolution.yaml",
-           "solver: {type: PCG, preconditioner: IC0, tolerance: 1.0e-8, maxIter: 2000}",
-           "solver: " + solver);
-    c.generate();
-    EXPECT_EQ(c.solve(), 0) << solver;
+//- The stillWater rows (every 10 steps) of a case that has run.
+std::vector<StillWaterRow> stillWaterRows(const ScratchCase& c) {
     std::vector<StillWaterRow> rows;
     std::map<std::string, std::size_t> column;
     std::istringstream table(c.read("postProcessing/still/0/still.csv"));
@@ -124,33 +118,65 @@ std::vector<StillWaterRow> stillTank(const std::string& solver) {
     return rows;
 }
 
+//- tests/cases/hydrostatic (0.2 m of water, l0 = 0.01 m, the variational projection with every
+//  radius 3.1 l0) with the linear solver `solver`.
+void useSolver(ScratchCase& c, const std::string& solver) {
+    c.edit("system/mpsSolution.yaml",
+           "solver: {type: PCG, preconditioner: IC0, tolerance: 1.0e-8, maxIter: 2000}",
+           "solver: " + solver);
+}
+
+constexpr double settlingTime = 2.5; // [s] the generated lattice's rearrangement
+
 class StillTankBounds : public testing::TestWithParam<const char*> {};
 
 } // namespace
 
 // The issue's bounds: bottom pressure within 3% of rho g H, RMS error of the depth profile within
-// 5%, largest speed below 1% of sqrt(g H). Measured (2026-12-22, eight runs: the four solvers
-// and four of PCG + IC0 with gravity perturbed by 1e-7 to 4e-7): the pressure bounds hold at every
-// row from 1 s on (bottom within 2.0%, profile at most 3.8%); the speed falls below the bound only
-// once the generated lattice has rearranged, after 1.5-2.5 s (at 1 s it is 1.4-2.6% of sqrt(gH)),
-// and stays below 0.9% from 2.5 s on (0.3-0.5% at 3-6 s). So the velocity bound is checked from
-// 2.5 s, not from the issue's 1 s (docs/validation.md, "Hydrostatic tank").
-TEST_P(StillTankBounds, PressureFromOneSecondAndSpeedOnceSettled) {
-    const auto rows = stillTank(GetParam());
-    ASSERT_FALSE(rows.empty());
-    EXPECT_NEAR(rows.back().time, 3.0, 1e-9);
-    std::size_t checked = 0;
-    for (const auto& row : rows) {
+// 5%, largest speed below 1% of sqrt(g H), "after settling". The generated square lattice is not
+// a state this scheme keeps: the water rearranges for 1.5-2.5 s (at 1 s its speed is 1.4-2.6% of
+// sqrt(gH) in every run measured), and is still after that (docs/validation.md, "Every radius
+// 3.1 l0"). So the test settles the generated lattice for 2.5 s, checking the pressure bounds
+// from 1 s on, then starts again from the settled particles at rest and checks all three bounds
+// at every row of the next second. Measured (2026-12-22): settling, bottom within 2.0% and
+// profile at most 3.8% in eight runs (the four solvers, four with gravity perturbed); from the
+// settled state at rest (two runs), speed 0.3-0.5% of sqrt(gH), bottom within 1.4%, profile at
+// most 3.7%.
+TEST_P(StillTankBounds, StillForOneSecondOnceSettled) {
+    ScratchCase settle(test::sourceDir() / "tests/cases/hydrostatic");
+    useSolver(settle, GetParam());
+    settle.edit("system/controlDict.yaml", "endTime: 3.0", "endTime: 2.5");
+    settle.generate();
+    ASSERT_EQ(settle.solve(), 0);
+    std::size_t settlingRows = 0;
+    for (const auto& row : stillWaterRows(settle)) {
         if (row.time >= 1.0 - 1e-9) {
-            EXPECT_LT(std::abs(row.bottomError), 0.03) << "t = " << row.time;
-            EXPECT_LT(row.profileRms, 0.05) << "t = " << row.time;
-            ++checked;
-        }
-        if (row.time >= 2.5 - 1e-9) {
-            EXPECT_LT(row.speedRatio, 0.01) << "t = " << row.time;
+            EXPECT_LT(std::abs(row.bottomError), 0.03) << "settling, t = " << row.time;
+            EXPECT_LT(row.profileRms, 0.05) << "settling, t = " << row.time;
+            ++settlingRows;
         }
     }
-    EXPECT_GE(checked, 200u);
+    EXPECT_GE(settlingRows, 150u);
+
+    auto settled = settle.at(settlingTime);
+    for (std::size_t i = 0; i < settled.size(); ++i) {
+        settled.velocities()[i].setZero();
+    }
+    ScratchCase still(test::sourceDir() / "tests/cases/hydrostatic");
+    useSolver(still, GetParam());
+    still.edit("system/controlDict.yaml", "endTime: 3.0", "endTime: 1.0");
+    std::filesystem::create_directories(still.dir() / "0");
+    writeVtu<2>(still.dir() / "0" / "particles.vtu", settled, 0.0);
+    ASSERT_EQ(still.solve(), 0);
+    const auto rows = stillWaterRows(still);
+    ASSERT_FALSE(rows.empty());
+    EXPECT_NEAR(rows.back().time, 1.0, 1e-9);
+    EXPECT_GE(rows.size(), 100u);
+    for (const auto& row : rows) {
+        EXPECT_LT(row.speedRatio, 0.01) << "t = " << row.time;
+        EXPECT_LT(std::abs(row.bottomError), 0.03) << "t = " << row.time;
+        EXPECT_LT(row.profileRms, 0.05) << "t = " << row.time;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(
