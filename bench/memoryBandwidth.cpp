@@ -116,9 +116,11 @@ int main(int argc, char** argv) {
         }
     }
 
-    std::cout << fmt::format("Arrays of {} doubles ({} MB each), best of {} repetitions; GB/s "
-                             "as STREAM counts bytes (checksum {}).\n\n",
-                             n, n * sizeof(double) / (1u << 20), repetitions, checksum > 0.0);
+    std::cout << fmt::format(
+        "Arrays of {} doubles ({} MB each), best of {} repetitions; GB/s "
+        "as STREAM counts bytes (the read kernel's first block sums to {:.6g}: "
+        "printed so that its reads are not optimised away).\n\n",
+        n, n * sizeof(double) / (1u << 20), repetitions, checksum);
     std::string header = "| kernel |";
     std::string rule = "|---|";
     for (const int t : threads) {
