@@ -473,6 +473,7 @@ int Simulation<Dim>::run() {
         if (StopSignal::requested()) {
             if (!atWrite) {
                 write(time_, step, dt);
+                stageTimes_.output += stepClock.lap(); // before the status and log report it
             }
             Log::info("signal {} received: wrote time {} and stopped", StopSignal::signal(),
                       timeName(time_, control_.writePrecision));
