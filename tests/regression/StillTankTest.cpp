@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -140,8 +141,8 @@ class StillTankBounds : public testing::TestWithParam<const char*> {};
 // from 1 s on, then starts again from the settled particles at rest and checks all three bounds
 // at every row of the next second. Measured (2026-12-22): settling, bottom within 2.0% and
 // profile at most 3.8% in eight runs (the four solvers, four with gravity perturbed); from the
-// settled state at rest (two runs), speed 0.3-0.5% of sqrt(gH), bottom within 1.4%, profile at
-// most 3.7%.
+// settled state at rest, over that second: speed at most 0.47% (PCG), 0.53% (CG), 0.70% (jacobi),
+// 0.51% (cholmod) of sqrt(gH), bottom within 1.3-2.2%, profile at most 3.4-3.6%.
 TEST_P(StillTankBounds, StillForOneSecondOnceSettled) {
     ScratchCase settle(test::sourceDir() / "tests/cases/hydrostatic");
     useSolver(settle, GetParam());
@@ -172,11 +173,19 @@ TEST_P(StillTankBounds, StillForOneSecondOnceSettled) {
     ASSERT_FALSE(rows.empty());
     EXPECT_NEAR(rows.back().time, 1.0, 1e-9);
     EXPECT_GE(rows.size(), 100u);
+    StillWaterRow largest{0.0, 0.0, 0.0, 0.0, 0.0};
     for (const auto& row : rows) {
         EXPECT_LT(row.speedRatio, 0.01) << "t = " << row.time;
         EXPECT_LT(std::abs(row.bottomError), 0.03) << "t = " << row.time;
         EXPECT_LT(row.profileRms, 0.05) << "t = " << row.time;
+        largest = {row.time, std::max(largest.speedRatio, row.speedRatio),
+                   std::max(largest.bottomError, std::abs(row.bottomError)),
+                   std::max(largest.rmsError, row.rmsError),
+                   std::max(largest.profileRms, row.profileRms)};
     }
+    std::cout << "still tank, the second after settling (" << GetParam() << "): largest speedRatio "
+              << largest.speedRatio << ", |bottomError| " << largest.bottomError << ", profileRms "
+              << largest.profileRms << ", rmsError " << largest.rmsError << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(
