@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/core.h>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -20,72 +21,8 @@ using mps::test::ScratchCase;
 
 namespace {
 
-//- Largest fluid speed at each of the times 0.5, 0.75, 1.0 s.
-std::vector<double> fluidSpeeds(const std::string& projection) {
-    ScratchCase c(test::sourceDir() / "tests/cases/hydrostatic");
-    c.edit("system/generateParticlesDict.yaml", "max: [0.2, 0.3]", "max: [0.1, 0.15]");
-    c.edit("system/generateParticlesDict.yaml", "max: [0.2, 0.2]", "max: [0.1, 0.1]");
-    c.edit("system/controlDict.yaml", "writeInterval: 0.5", "writeInterval: 0.25");
-    c.edit("system/functions.yaml", "depth: 0.2", "depth: 0.1");
-    c.edit("system/controlDict.yaml", "endTime: 3.0", "endTime: 1.0");
-    // The radii and source these figures were measured with (the case's are those of the test
-    // below).
-    c.edit("system/mpsSchemes.yaml", "{numberDensity: 3.1, gradient: 3.1, laplacian: 3.1}",
-           "{numberDensity: 2.1, gradient: 2.1, laplacian: 3.1}");
-    c.edit("system/mpsSolution.yaml",
-           "source: {type: mixed, densityRelaxation: 0.05}\n  projection: variational",
-           "source: {type: numberDensity, relaxation: 0.2}\n  clampNegative: true\n"
-           "  projection: " +
-               projection);
-    c.generate();
-    EXPECT_EQ(c.solve(), 0) << projection;
-    // The case's stillWater function object (every 10 steps) read back by time.
-    std::map<std::string, double> reported;
-    std::istringstream table(c.read("postProcessing/still/0/still.csv"));
-    for (std::string line; std::getline(table, line);) {
-        if (!line.empty() && line[0] != '#' && line.rfind("time,", 0) != 0) {
-            const auto comma = line.find(',');
-            reported[line.substr(0, comma)] = std::stod(line.substr(comma + 1));
-        }
-    }
-    std::vector<double> speeds;
-    for (const double t : {0.5, 0.75, 1.0}) {
-        const auto set = c.at(t);
-        double largest = 0.0;
-        for (std::size_t i = 0; i < set.size(); ++i) {
-            if (set.kinds()[i] == ParticleKind::fluid) {
-                largest = std::max(largest, set.velocities()[i].norm());
-            }
-        }
-        // Its maxSpeed in the solver is the written field's largest speed.
-        const std::string name = t == 1.0 ? "1" : (t == 0.5 ? "0.5" : "0.75");
-        EXPECT_TRUE(reported.contains(name)) << projection << " t = " << name;
-        EXPECT_NEAR(reported[name], largest, 1e-9 * largest + 1e-12) << projection << " " << name;
-        speeds.push_back(largest);
-    }
-    return speeds;
-}
-
-} // namespace
-
-// Measured (2026-12-18; PCG + IC0): largest fluid speed at 0.5, 0.75, 1 s, standard 0.090,
-// 0.157, 0.245 m/s (growing), variational 0.025, 0.013, 0.007 m/s (sqrt(gH) = 0.99 m/s). The
-// run is deterministic, but chaotic in its settings, so the bounds leave about a factor of two:
-// variational below 0.08 m/s at every time and at most 0.35 of the standard pair's largest.
-TEST(StillTank, VariationalProjectionKeepsTheWaterStillWhereTheStandardPairDoesNot) {
-    const auto standard = fluidSpeeds("standard");
-    const auto variational = fluidSpeeds("variational");
-    const double standardLargest = *std::max_element(standard.begin(), standard.end());
-    for (std::size_t k = 0; k < variational.size(); ++k) {
-        EXPECT_LT(variational[k], 0.08) << "time " << k;
-        EXPECT_LT(variational[k], 0.35 * standardLargest) << "time " << k;
-    }
-}
-
-namespace {
-
 struct StillWaterRow {
-    double time, speedRatio, bottomError, rmsError, profileRms;
+    double time, maxSpeed, speedRatio, bottomError, rmsError, profileRms;
 };
 
 //- The stillWater rows (every 10 steps) of a case that has run.
@@ -113,11 +50,70 @@ std::vector<StillWaterRow> stillWaterRows(const ScratchCase& c) {
             break;
         }
         const auto value = [&](const char* name) { return std::stod(fields.at(column.at(name))); };
-        rows.push_back({value("time"), value("speedRatio"), value("bottomError"), value("rmsError"),
-                        value("profileRms")});
+        rows.push_back({value("time"), value("maxSpeed"), value("speedRatio"), value("bottomError"),
+                        value("rmsError"), value("profileRms")});
     }
     return rows;
 }
+
+//- Largest fluid speed at each of the times 0.5, 0.75, 1.0 s.
+std::vector<double> fluidSpeeds(const std::string& projection) {
+    ScratchCase c(test::sourceDir() / "tests/cases/hydrostatic");
+    c.edit("system/generateParticlesDict.yaml", "max: [0.2, 0.3]", "max: [0.1, 0.15]");
+    c.edit("system/generateParticlesDict.yaml", "max: [0.2, 0.2]", "max: [0.1, 0.1]");
+    c.edit("system/controlDict.yaml", "writeInterval: 0.5", "writeInterval: 0.25");
+    c.edit("system/functions.yaml", "depth: 0.2", "depth: 0.1");
+    c.edit("system/controlDict.yaml", "endTime: 3.0", "endTime: 1.0");
+    // The radii and source these figures were measured with (the case's are those of the test
+    // below).
+    c.edit("system/mpsSchemes.yaml", "{numberDensity: 3.1, gradient: 3.1, laplacian: 3.1}",
+           "{numberDensity: 2.1, gradient: 2.1, laplacian: 3.1}");
+    c.edit("system/mpsSolution.yaml",
+           "source: {type: mixed, densityRelaxation: 0.05}\n  projection: variational",
+           "source: {type: numberDensity, relaxation: 0.2}\n  clampNegative: true\n"
+           "  projection: " +
+               projection);
+    c.generate();
+    EXPECT_EQ(c.solve(), 0) << projection;
+    const auto reported = stillWaterRows(c); // the case's stillWater function object
+    std::vector<double> speeds;
+    for (const double t : {0.5, 0.75, 1.0}) {
+        const auto set = c.at(t);
+        double largest = 0.0;
+        for (std::size_t i = 0; i < set.size(); ++i) {
+            if (set.kinds()[i] == ParticleKind::fluid) {
+                largest = std::max(largest, set.velocities()[i].norm());
+            }
+        }
+        // Its maxSpeed in the solver is the written field's largest speed.
+        const auto row = std::find_if(reported.begin(), reported.end(),
+                                      [&](const StillWaterRow& r) { return r.time == t; });
+        EXPECT_NE(row, reported.end()) << projection << " t = " << t;
+        if (row != reported.end()) {
+            EXPECT_NEAR(row->maxSpeed, largest, 1e-9 * largest + 1e-12) << projection << " " << t;
+        }
+        speeds.push_back(largest);
+    }
+    return speeds;
+}
+
+} // namespace
+
+// Measured (2026-12-18; PCG + IC0): largest fluid speed at 0.5, 0.75, 1 s, standard 0.090,
+// 0.157, 0.245 m/s (growing), variational 0.025, 0.013, 0.007 m/s (sqrt(gH) = 0.99 m/s). The
+// run is deterministic, but chaotic in its settings, so the bounds leave about a factor of two:
+// variational below 0.08 m/s at every time and at most 0.35 of the standard pair's largest.
+TEST(StillTank, VariationalProjectionKeepsTheWaterStillWhereTheStandardPairDoesNot) {
+    const auto standard = fluidSpeeds("standard");
+    const auto variational = fluidSpeeds("variational");
+    const double standardLargest = *std::max_element(standard.begin(), standard.end());
+    for (std::size_t k = 0; k < variational.size(); ++k) {
+        EXPECT_LT(variational[k], 0.08) << "time " << k;
+        EXPECT_LT(variational[k], 0.35 * standardLargest) << "time " << k;
+    }
+}
+
+namespace {
 
 //- tests/cases/hydrostatic (0.2 m of water, l0 = 0.01 m, the variational projection with every
 //  radius 3.1 l0) with the linear solver `solver`.
@@ -146,7 +142,8 @@ class StillTankBounds : public testing::TestWithParam<const char*> {};
 TEST_P(StillTankBounds, StillForOneSecondOnceSettled) {
     ScratchCase settle(test::sourceDir() / "tests/cases/hydrostatic");
     useSolver(settle, GetParam());
-    settle.edit("system/controlDict.yaml", "endTime: 3.0", "endTime: 2.5");
+    settle.edit("system/controlDict.yaml", "endTime: 3.0",
+                fmt::format("endTime: {}", settlingTime));
     settle.generate();
     ASSERT_EQ(settle.solve(), 0);
     std::size_t settlingRows = 0;
@@ -173,19 +170,19 @@ TEST_P(StillTankBounds, StillForOneSecondOnceSettled) {
     ASSERT_FALSE(rows.empty());
     EXPECT_NEAR(rows.back().time, 1.0, 1e-9);
     EXPECT_GE(rows.size(), 100u);
-    StillWaterRow largest{0.0, 0.0, 0.0, 0.0, 0.0};
+    double speedRatio = 0.0, bottomError = 0.0, profileRms = 0.0, rmsError = 0.0; // largest
     for (const auto& row : rows) {
         EXPECT_LT(row.speedRatio, 0.01) << "t = " << row.time;
         EXPECT_LT(std::abs(row.bottomError), 0.03) << "t = " << row.time;
         EXPECT_LT(row.profileRms, 0.05) << "t = " << row.time;
-        largest = {row.time, std::max(largest.speedRatio, row.speedRatio),
-                   std::max(largest.bottomError, std::abs(row.bottomError)),
-                   std::max(largest.rmsError, row.rmsError),
-                   std::max(largest.profileRms, row.profileRms)};
+        speedRatio = std::max(speedRatio, row.speedRatio);
+        bottomError = std::max(bottomError, std::abs(row.bottomError));
+        profileRms = std::max(profileRms, row.profileRms);
+        rmsError = std::max(rmsError, row.rmsError);
     }
     std::cout << "still tank, the second after settling (" << GetParam() << "): largest speedRatio "
-              << largest.speedRatio << ", |bottomError| " << largest.bottomError << ", profileRms "
-              << largest.profileRms << ", rmsError " << largest.rmsError << "\n";
+              << speedRatio << ", |bottomError| " << bottomError << ", profileRms " << profileRms
+              << ", rmsError " << rmsError << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(
