@@ -4,6 +4,7 @@
 #include "core/Parallel.hpp"
 #include "neighbourSearch/PairDisplacement.hpp"
 
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
@@ -93,13 +94,23 @@ void VariationalProjection<Dim>::assemble(std::span<const Vector<Dim>> x, const 
     const Index m = laplacian.rows();
     const double unitWeight = 1.0 / (1.0 + mu_); // smooth modes, where J J^T ~ A_lap: weight 1
     const double coefficient = unitWeight * c_ / (rho_ * n0_ * n0_);
-    triplets_.clear();
+    // J over the unknowns (rows) and the fluid particles' coordinates (columns, Dim per fluid
+    // particle), built column by column with sorted rows; J J^T is then Eigen's sparse product,
+    // which accumulates each column of the result densely (no triplet list to sort).
+    std::size_t fluid = 0;
+    for (std::size_t f = 0; f < list.size(); ++f) {
+        fluid += kinds[f] == ParticleKind::fluid;
+    }
+    jacobian_.resize(m, static_cast<Index>(Dim * fluid));
+    starts_.assign(1, 0);
+    rows_.clear();
+    values_.clear();
     withPairDisplacement<Dim>(list, [&](const auto& delta) {
         for (std::size_t f = 0; f < list.size(); ++f) {
             if (kinds[f] != ParticleKind::fluid) {
                 continue;
             }
-            // Column f of J over the unknowns: dn_i/dx_f of each neighbour i, and dn_f/dx_f.
+            // Column f of J: dn_i/dx_f of each unknown neighbour i, and dn_f/dx_f.
             column_.clear();
             Vector<Dim> self = Vector<Dim>::Zero();
             forPairs(list, f, [&](std::size_t j, double r) {
@@ -112,20 +123,23 @@ void VariationalProjection<Dim>::assemble(std::span<const Vector<Dim>> x, const 
             if (unknownOf[f] >= 0) {
                 column_.emplace_back(unknownOf[f], self);
             }
-            for (const auto& [a, ja] : column_) {
-                for (const auto& [c, jc] : column_) {
-                    triplets_.emplace_back(a, c, coefficient * ja.dot(jc));
+            std::sort(column_.begin(), column_.end(),
+                      [](const auto& a, const auto& b) { return a.first < b.first; });
+            for (int d = 0; d < Dim; ++d) {
+                for (const auto& [i, s] : column_) {
+                    rows_.push_back(i);
+                    values_.push_back(s[d]);
                 }
+                starts_.push_back(static_cast<Index>(rows_.size()));
             }
         }
     });
-    for (Index k = 0; k < m; ++k) {
-        for (SparseMatrix::InnerIterator it(laplacian, k); it; ++it) {
-            triplets_.emplace_back(k, it.col(), unitWeight * mu_ * it.value());
-        }
-    }
-    A.resize(m, m);
-    A.setFromTriplets(triplets_.begin(), triplets_.end());
+    jacobian_.resizeNonZeros(static_cast<Index>(rows_.size()));
+    std::copy(starts_.begin(), starts_.end(), jacobian_.outerIndexPtr());
+    std::copy(rows_.begin(), rows_.end(), jacobian_.innerIndexPtr());
+    std::copy(values_.begin(), values_.end(), jacobian_.valuePtr());
+    product_ = jacobian_ * jacobian_.transpose();
+    A = coefficient * product_ + (unitWeight * mu_) * laplacian;
     double scale = 0.0;
     for (Index k = 0; k < m; ++k) {
         scale = std::max(scale, A.coeff(k, k));

@@ -71,7 +71,10 @@ private:
 
     const Kernel& kernel_;
     double re_, n0_, rho_, mu_, c_;
-    std::vector<Eigen::Triplet<double, Index>> triplets_;
+    Eigen::SparseMatrix<double, Eigen::ColMajor, Index> jacobian_; // J, Dim columns per fluid
+    SparseMatrix product_;                                         // J J^T
+    std::vector<Index> starts_, rows_; // J's compressed columns, filled before it is sized
+    std::vector<double> values_;
     std::vector<std::pair<Index, Vector<Dim>>> column_;
 };
 
