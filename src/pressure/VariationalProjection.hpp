@@ -68,14 +68,33 @@ private:
     //- J_if for a neighbour i of f at distance r (i != f): w'(r) (x_f - x_i)/r, given
     //  x_f - x_i (the pair's displacement, PairDisplacement).
     Vector<Dim> pairSlope(const Vector<Dim>& xfMinusXi, double r) const;
+    //- J over the m unknowns and the fluid particles' coordinates into jacobian_.
+    void buildJacobian(std::span<const Vector<Dim>> x, const NeighbourList& list,
+                       std::span<const ParticleKind> kinds, std::span<const Index> unknownOf,
+                       Index m);
+    //- A = coefficient J J^T + laplacianWeight laplacian over the m unknowns (laplacian
+    //  symmetric and compressed: only its upper triangle is read).
+    void multiplyAndAdd(Index m, double coefficient, double laplacianWeight,
+                        const SparseMatrix& laplacian, SparseMatrix& A);
 
     const Kernel& kernel_;
     double re_, n0_, rho_, mu_, c_;
     Eigen::SparseMatrix<double, Eigen::ColMajor, Index> jacobian_; // J, Dim columns per fluid
-    SparseMatrix product_;                                         // J J^T
-    std::vector<Index> starts_, rows_; // J's compressed columns, filled before it is sized
-    std::vector<double> values_;
-    std::vector<std::pair<Index, Vector<Dim>>> column_;
+    SparseMatrix rowsOfJ_;                                         // J by rows
+    std::vector<Index> fluidOf_;      // each particle's fluid number, -1 if not fluid
+    std::vector<Index> columnLength_; // entries of each fluid particle's columns
+    struct RowBlock {
+        std::vector<Index> columns;
+        std::vector<double> values;
+    };
+    struct Scratch { // one per thread
+        std::vector<std::pair<Index, Vector<Dim>>> column;
+        std::vector<double> sum;
+        std::vector<Index> rowOf, touched;
+    };
+    std::vector<RowBlock> blocks_;
+    std::vector<Index> upperLength_, lowerLength_, cursor_; // per row of A
+    std::vector<Scratch> scratch_;
 };
 
 } // namespace mps

@@ -123,7 +123,7 @@ void useSolver(ScratchCase& c, const std::string& solver) {
            "solver: " + solver);
 }
 
-constexpr double settlingTime = 3.0; // [s] the generated lattice's rearrangement
+constexpr double settlingTime = 5.0; // [s] the generated lattice's rearrangement
 
 class StillTankBounds : public testing::TestWithParam<const char*> {};
 
@@ -132,16 +132,16 @@ class StillTankBounds : public testing::TestWithParam<const char*> {};
 // The issue's bounds: bottom pressure within 3% of rho g H, RMS error of the depth profile within
 // 5%, largest speed below 1% of sqrt(g H), "after settling". The generated square lattice is not
 // a state this scheme keeps: its top row sinks into the gaps of the second for about 1 s and the
-// water is noisy until 1.5-2.5 s (at 1 s its speed is 1.4-2.6% of sqrt(gH) in every run
-// measured; docs/validation.md, "Every radius 3.1 l0" and "What the rearrangement is"). So the
-// test settles the generated lattice for 3 s, checking the pressure bounds from 1 s on, then
-// starts again from the settled particles at rest and checks all three bounds at every row of
-// the next second. 2.5 s of settling was too short to be safe: after a change of round-off only
-// (the J J^T product, 2026-12-22) the jacobi instance read 1.02%. Measured with 3 s (2026-12-22):
-// from the settled state at rest, over that second, speed at most 0.75% (PCG), 0.52% (CG),
-// 0.85% (jacobi), 0.59% (cholmod) of sqrt(gH), bottom within 1.4-1.6%, profile at most 3.2-3.5%;
-// gravity perturbed by 1e-7 to 6e-7 relative (chaotic samples of the same state): 0.50-0.57% in
-// six PCG runs, 0.54-0.63% in four jacobi runs.
+// water is noisy until 1.5-2.5 s, now and then later (at 1 s its speed is 1.4-2.6% of sqrt(gH)
+// in every run measured; docs/validation.md, "Every radius 3.1 l0" and "What the rearrangement
+// is"). So the test settles the generated lattice for 5 s, checking the pressure bounds from 1 s
+// on, then starts again from the settled particles at rest and checks all three bounds at every
+// row of the next second. Shorter settling proved unsafe under changes of round-off alone (the
+// matrix's summation order): with 2.5 s the jacobi instance read 1.02%, with 3 s the CG one
+// 1.19% after a late burst of the settling run (1.7% at 2.7-3 s). Measured with 5 s
+// (2026-12-22), ten runs (each solver unperturbed, and with gravity changed by 1e-7 to 4e-7
+// relative: chaotic samples of the same state): speed at most 0.52-0.67% of sqrt(gH), bottom
+// within 1.4-2.5%, profile at most 3.1-3.9%.
 TEST_P(StillTankBounds, StillForOneSecondOnceSettled) {
     ScratchCase settle(test::sourceDir() / "tests/cases/hydrostatic");
     useSolver(settle, GetParam());

@@ -2,6 +2,7 @@
 
 #include "IoTestSupport.hpp"
 #include "PressureTestSupport.hpp"
+#include "core/Parallel.hpp"
 #include "operators/NumberDensity.hpp"
 #include "operators/ReferenceDensity.hpp"
 #include "pressure/PressureEquation.hpp"
@@ -112,6 +113,82 @@ TEST(VariationalProjection, MatrixIsTheForcesGramMatrix) {
         force /= rho * projection.normalisation() * (1.0 + projection.regularisation());
         EXPECT_NEAR(pu.dot(A * pu), force, 1e-10 * force);
     }
+}
+
+// The assembly on a set large enough for its parallel paths (3600 particles, 3136 unknowns in
+// seven row blocks): the same bits on one thread and two, exactly symmetric, and the sum of the
+// pair products c/(rho n0^2 (1 + mu)) J_f J_f^T over the fluid particles f plus mu/(1 + mu)
+// times the Laplacian, accumulated here as triplets, to round-off.
+TEST(VariationalProjection, AssemblyIsTheSumOfThePairProductsOnAnyThreadCount) {
+    const int n = 60;
+    const double mu = 0.2;
+    Lattice lattice(n, 0.15);
+    const auto unknownOf = lattice.interior(n, 2);
+    const Index m = countUnknowns(unknownOf);
+    SparseMatrix laplacian(m, m); // any compressed symmetric matrix will do: 2 on the diagonal
+    laplacian.setIdentity();
+    laplacian *= 2.0;
+    laplacian.makeCompressed();
+
+    const double re = lattice.re;
+    const auto& x = lattice.set.positions();
+    const double c = lattice.projection(mu).normalisation();
+    const double coefficient = c / (rho * lattice.n0 * lattice.n0 * (1.0 + mu));
+    std::vector<Eigen::Triplet<double, Index>> triplets;
+    for (std::size_t f = 0; f < x.size(); ++f) {
+        std::vector<std::pair<Index, Vector<2>>> column;
+        Vector<2> self = Vector<2>::Zero();
+        const auto neighbours = lattice.list.of(f);
+        const auto distances = lattice.list.distancesOf(f);
+        for (std::size_t q = 0; q < neighbours.size(); ++q) {
+            const double r = distances[q];
+            if (!(r > 0.0 && r < re)) {
+                continue;
+            }
+            const auto j = static_cast<std::size_t>(neighbours[q]);
+            const Vector<2> s =
+                (VariationalProjection<2>::slope(*lattice.schemes.kernel, r, re) / r) *
+                (x[f] - x[j]);
+            self += s;
+            if (unknownOf[j] >= 0) {
+                column.emplace_back(unknownOf[j], s);
+            }
+        }
+        if (unknownOf[f] >= 0) {
+            column.emplace_back(unknownOf[f], self);
+        }
+        for (const auto& [a, ja] : column) {
+            for (const auto& [b, jb] : column) {
+                triplets.emplace_back(a, b, coefficient * ja.dot(jb));
+            }
+        }
+    }
+    for (Index k = 0; k < m; ++k) {
+        triplets.emplace_back(k, k, 2.0 * mu / (1.0 + mu));
+    }
+    SparseMatrix expected(m, m);
+    expected.setFromTriplets(triplets.begin(), triplets.end());
+
+    const int threadsBefore = threadCount();
+    std::vector<SparseMatrix> assembled;
+    for (int threads : {1, 2}) {
+        setThreadCount(threads);
+        auto projection = lattice.projection(mu);
+        SparseMatrix A;
+        Eigen::VectorXd b = Eigen::VectorXd::Ones(m);
+        projection.assemble(x, lattice.list, lattice.set.kinds(), unknownOf, laplacian, A, b);
+        EXPECT_LT((A - expected).norm(), 1e-12 * expected.norm()) << threads << " threads";
+        EXPECT_EQ((SparseMatrix(A.transpose()) - A).norm(), 0.0); // the mirror: exactly symmetric
+        assembled.push_back(A);
+    }
+    setThreadCount(threadsBefore);
+    const auto& one = assembled[0];
+    const auto& two = assembled[1];
+    ASSERT_EQ(one.nonZeros(), two.nonZeros());
+    EXPECT_TRUE(std::equal(one.outerIndexPtr(), one.outerIndexPtr() + m + 1, two.outerIndexPtr()));
+    EXPECT_TRUE(
+        std::equal(one.innerIndexPtr(), one.innerIndexPtr() + one.nonZeros(), two.innerIndexPtr()));
+    EXPECT_TRUE(std::equal(one.valuePtr(), one.valuePtr() + one.nonZeros(), two.valuePtr()));
 }
 
 namespace {
