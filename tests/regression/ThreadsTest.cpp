@@ -11,8 +11,10 @@ using mps::test::ScratchCase;
 namespace {
 
 // The dam break at l0 = L/40 (3200 fluid particles, above the loops' parallel threshold) to
-// 0.05 s on `threads` threads with this preconditioner; the particles at the end.
-ParticleSet<2> runOn(int threads, const std::string& preconditioner = "IC0") {
+// 0.05 s on `threads` threads with this preconditioner, and with the variational projection at
+// 3.1 l0 if asked; the particles at the end.
+ParticleSet<2> runOn(int threads, const std::string& preconditioner = "IC0",
+                     bool variational = false) {
     const int before = threadCount();
     setThreadCount(threads);
     ScratchCase c(test::sourceDir() / "tutorials/damBreak");
@@ -20,6 +22,12 @@ ParticleSet<2> runOn(int threads, const std::string& preconditioner = "IC0") {
     c.edit("system/controlDict.yaml", "endTime: 1.0 ", "endTime: 0.05 ");
     c.edit("system/mpsSolution.yaml", "preconditioner: IC0 ",
            "preconditioner: " + preconditioner + " ");
+    if (variational) {
+        c.edit("system/mpsSchemes.yaml", "numberDensity: 2.1 ", "numberDensity: 3.1 ");
+        c.edit("system/mpsSchemes.yaml", "gradient: 2.1 ", "gradient: 3.1 ");
+        c.edit("system/mpsSolution.yaml", "clampNegative: true ",
+               "projection: variational\n  clampNegative: false ");
+    }
     c.generate();
     EXPECT_EQ(c.solve(), 0);
     auto set = c.at(0.05);
@@ -49,4 +57,10 @@ TEST(Threads, TwoThreadsGiveTheBitsOfOne) {
 // serial): the same bits with it.
 TEST(Threads, TwoThreadsGiveTheBitsOfOneWithSmoothedAggregation) {
     expectSameBits(runOn(1, "smoothedAggregation"), runOn(2, "smoothedAggregation"));
+}
+
+// The variational projection assembles its matrix on the threads (row blocks) and builds J
+// there: the same bits with it.
+TEST(Threads, TwoThreadsGiveTheBitsOfOneWithTheVariationalProjection) {
+    expectSameBits(runOn(1, "IC0", true), runOn(2, "IC0", true));
 }
