@@ -4,7 +4,6 @@
 #include "core/Parallel.hpp"
 #include "neighbourSearch/PairDisplacement.hpp"
 
-#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
