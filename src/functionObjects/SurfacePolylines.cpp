@@ -21,7 +21,9 @@ SurfacePolylines SurfacePolylines::order(std::span<const Vector<2>> points, doub
     }
     std::vector<Vector<2>> x(points.begin(), points.end());
     NeighbourList links;
-    NeighbourSearch<2>(linkDistance).build(x, links);
+    NeighbourSearch<2> search(linkDistance);
+    search.expectSpreadPoints(); // a curve fills few cells of its bounding grid
+    search.build(x, links);
 
     // Connected sets, in order of their smallest index.
     std::vector<int> set(n, -1);

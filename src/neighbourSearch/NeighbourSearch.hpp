@@ -43,6 +43,10 @@ public:
         : NeighbourSearch(radius, 8.0, periodicity) {}
 
     double radius() const { return radius_; }
+
+    //- For point sets that are sparse by nature (a free surface: a curve in 2D), where the
+    //  sparse grid is expected and the "a particle may have left the domain" warning is wrong.
+    void expectSpreadPoints() { warnedSparse_ = true; }
     const Periodicity& periodicity() const { return cells_.periodicity(); }
 
     //- Cell list + CSR list for positions x. Fills `list` in place: its vectors keep their

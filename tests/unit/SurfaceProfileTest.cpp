@@ -75,6 +75,22 @@ TEST(SurfacePolylines, FlatSurfaceIsOneOpenLineFromItsLeftEnd) {
     EXPECT_EQ(result.droplets, 0u);
 }
 
+TEST(SurfacePolylines, LongSlopedSurfaceIsOrderedWithoutASparseGridWarning) {
+    // 2000 points along a diagonal: the neighbour search's bounding grid has ~3.6e6 cells for
+    // them, so it is sparse, as a surface's always is at fine spacings. That is expected there,
+    // not a sign of particles leaving the domain: nothing may be written to stderr.
+    std::vector<Vector<2>> line;
+    for (int i = 0; i < 2000; ++i) {
+        line.emplace_back(i * l0 * std::numbers::sqrt2 / 2, i * l0 * std::numbers::sqrt2 / 2);
+    }
+    testing::internal::CaptureStderr();
+    const auto result = SurfacePolylines::order(line, 1.5 * l0, 3);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    ASSERT_EQ(result.lines.size(), 1u);
+    EXPECT_EQ(result.lines[0].points.size(), 2000u);
+    EXPECT_NEAR(result.length(line), 1999 * l0, 1e-9);
+}
+
 TEST(SurfacePolylines, CircleIsOneClosedRingInAngularOrder) {
     constexpr int n = 48;
     const double radius = n * l0 / (2.0 * std::numbers::pi); // chord just below l0
