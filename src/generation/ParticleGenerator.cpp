@@ -98,7 +98,7 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
         // Odd rows are shifted by l0/2: their first and last centres sit on the side walls'
         // faces (x = min, max) and count as fluid, so the box starts one cell early.
         tank_.interior.lower[0] = -1;
-        const double pitch = 0.5 * std::sqrt(3.0) * spacing_;
+        const double pitch = rowPitch(lattice_, spacing_);
         const double height = tank_.max[Dim - 1] - tank_.min[Dim - 1];
         tank_.interior.upper[Dim - 1] =
             static_cast<long>(std::floor((height - 0.5 * spacing_) / pitch + latticeTolerance)) + 1;
@@ -368,7 +368,7 @@ Vector<Dim> ParticleGenerator<Dim>::cellCentre(const typename LatticeBox<Dim>::C
     Vector<Dim> x = tank_.min;
     const bool odd = (c[1] % 2) != 0;
     x[0] += spacing_ * (static_cast<double>(c[0]) + 0.5 + (odd ? 0.5 : 0.0));
-    x[1] += spacing_ * (0.5 + 0.5 * std::sqrt(3.0) * static_cast<double>(c[1]));
+    x[1] += spacing_ * (0.5 + rowPitch(lattice_, 1.0) * static_cast<double>(c[1]));
     return x;
 }
 
@@ -385,7 +385,7 @@ bool ParticleGenerator<Dim>::insideTank(const typename LatticeBox<Dim>::Cell& c)
 
 template <int Dim>
 double ParticleGenerator<Dim>::halfRowPitch() const {
-    return 0.5 * spacing_ * (lattice_ == Lattice::square ? 1.0 : 0.5 * std::sqrt(3.0));
+    return 0.5 * rowPitch(lattice_, spacing_);
 }
 
 template <int Dim>
@@ -483,7 +483,7 @@ void ParticleGenerator<Dim>::addWalls(ParticleSet<Dim>& set) const {
     // The hexagonal lattice's rows are closer than l0: layers in l0 span more rows.
     const long rowLayers = lattice_ == Lattice::square
                                ? layers
-                               : static_cast<long>(std::ceil(layers / (0.5 * std::sqrt(3.0)))) + 1;
+                               : static_cast<long>(std::ceil(layers / rowPitch(lattice_, 1.0))) + 1;
     LatticeBox<Dim> outer = in;
     for (int d = 0; d < Dim; ++d) {
         if (tank_.periodicity.along(d)) {

@@ -18,7 +18,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> basis(Lattice lattice, double a) {
     if (lattice == Lattice::square) {
         return {{a, 0.0}, {0.0, a}};
     }
-    return {{a, 0.0}, {0.5 * a, 0.5 * std::sqrt(3.0) * a}};
+    return {{a, 0.0}, {0.5 * a, rowPitch(lattice, a)}};
 }
 
 //- Every lattice vector r with 0 < |r| < re.

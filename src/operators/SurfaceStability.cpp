@@ -16,11 +16,7 @@ namespace mps {
 
 namespace {
 
-//- Vertical distance between rows, and the x offset of row r (the hexagonal lattice's odd rows
-//  are shifted by a/2).
-double rowPitch(Lattice lattice, double a) {
-    return lattice == Lattice::square ? a : 0.5 * std::sqrt(3.0) * a;
-}
+//- The x offset of row r (the hexagonal lattice's odd rows are shifted by a/2).
 double rowOffset(Lattice lattice, double a, int r) {
     return lattice == Lattice::hexagonal && ((r % 2) + 2) % 2 == 1 ? 0.5 * a : 0.0;
 }

@@ -11,10 +11,14 @@ std::string latticeName(Lattice lattice) {
     return lattice == Lattice::square ? "square" : "hexagonal";
 }
 
+double rowPitch(Lattice lattice, double l0) {
+    return lattice == Lattice::square ? l0 : 0.5 * std::sqrt(3.0) * l0;
+}
+
 template <int Dim>
 double particleVolume(Lattice lattice, double l0) {
-    // a hexagonal cell: a rhombus of side l0 and 60 degrees
-    return lattice == Lattice::square ? std::pow(l0, Dim) : 0.5 * std::sqrt(3.0) * l0 * l0;
+    // a hexagonal cell: a rhombus of side l0 and 60 degrees, l0 wide and one row pitch high
+    return lattice == Lattice::square ? std::pow(l0, Dim) : l0 * rowPitch(lattice, l0);
 }
 
 template <int Dim>
@@ -39,7 +43,7 @@ void forEachLatticeNeighbour(Lattice lattice, double l0, double re,
                     }
                 } else {
                     r[0] = l0 * (i + 0.5 * j); // basis (l0, 0) and (l0/2, sqrt(3)/2 l0)
-                    r[1] = l0 * 0.5 * std::sqrt(3.0) * j;
+                    r[1] = rowPitch(lattice, l0) * j;
                 }
                 const double d = r.norm();
                 if (d > 0.0 && d < re) {

@@ -16,6 +16,10 @@ enum class Lattice { square, hexagonal };
 
 std::string latticeName(Lattice lattice);
 
+//- Distance between the lattice's rows along the vertical axis: l0, or sqrt(3)/2 l0 on the
+//  hexagonal lattice (rows of an equilateral triangle's height).
+double rowPitch(Lattice lattice, double l0);
+
 //- Area (2D) or volume (3D) each particle of the lattice stands for: l0^Dim, or sqrt(3)/2 l0^2.
 template <int Dim>
 double particleVolume(Lattice lattice, double l0);
