@@ -47,6 +47,29 @@ std::vector<Row> readFit(const std::filesystem::path& file) {
     return rows;
 }
 
+struct CrestSpeed {
+    double speed;     // [m/s]
+    double amplitude; // mean fitted A over the rows used [m]
+};
+
+// Least squares of the fitted crest over time, on the rows that `use` accepts.
+template <class Use>
+CrestSpeed crestSpeed(const std::vector<Row>& rows, Use use) {
+    double n = 0, st = 0, sx = 0, stt = 0, stx = 0, meanA = 0;
+    for (const auto& r : rows) {
+        if (std::isfinite(r.crest) && use(r)) {
+            n += 1;
+            st += r.time;
+            sx += r.crest;
+            stt += r.time * r.time;
+            stx += r.time * r.crest;
+            meanA += r.amplitude;
+        }
+    }
+    EXPECT_GT(n, 50);
+    return {(n * stx - st * sx) / (n * stt - st * st), meanA / n};
+}
+
 } // namespace
 
 TEST(SolitaryWaveRegression, FlatBedWaveKeepsItsShapeAndTravelsAtTheSpeedOfEq36) {
@@ -73,21 +96,8 @@ TEST(SolitaryWaveRegression, FlatBedWaveKeepsItsShapeAndTravelsAtTheSpeedOfEq36)
     EXPECT_NEAR(rows.front().crest, 0.7, 0.005);
     EXPECT_NEAR(rows.front().lengthScale, l35, 0.05 * l35);
 
-    // Speed: least squares of the fitted crest over t in [0.1, 0.4] s (after the start).
-    double n = 0, st = 0, sx = 0, stt = 0, stx = 0, meanA = 0;
-    for (const auto& r : rows) {
-        if (r.time >= 0.1 && std::isfinite(r.crest)) {
-            n += 1;
-            st += r.time;
-            sx += r.crest;
-            stt += r.time * r.time;
-            stx += r.time * r.crest;
-            meanA += r.amplitude;
-        }
-    }
-    ASSERT_GT(n, 50);
-    meanA /= n;
-    const double speed = (n * stx - st * sx) / (n * stt - st * st);
+    // Speed over t in [0.1, 0.4] s (after the start).
+    const auto [speed, meanA] = crestSpeed(rows, [](const Row& r) { return r.time >= 0.1; });
     const double eq36 = std::sqrt(gravity * depth) * (1.0 + meanA / (2.0 * depth));
     RecordProperty("speedOverEq36", std::to_string(speed / eq36));
     std::cout << "solitary wave: speed " << speed
@@ -96,4 +106,36 @@ TEST(SolitaryWaveRegression, FlatBedWaveKeepsItsShapeAndTravelsAtTheSpeedOfEq36)
     EXPECT_NEAR(speed / eq36, 1.0, 0.03);
     // It keeps most of its height (the fit follows the crest to the end).
     EXPECT_GT(rows.back().amplitude, 0.8 * amplitude);
+}
+
+TEST(SolitaryWaveRegression, RunUpTutorialCarriesTheThirdOrderWaveAtItsSpeed) {
+    // The run-up tutorial as it is, started as the third-order wave (A = 0.09 m, D = 0.21 m,
+    // A/D = 0.43), to 0.42 s, with table4's wave check: the fitted crest's speed while it is in
+    // [1.0, 1.5] m, against the third-order speed at the start's height. Eq (36) is 1.7% fast
+    // at this height and the first-order start is not steady (by this measure it runs 1.9%
+    // below the third-order speed); the third-order start must run at its speed within 1%
+    // (measured -0.3%, docs/validation.md "Which part of the -4% is the start's").
+    ScratchCase c(test::sourceDir() / "tutorials/solitaryWaveRunup");
+    c.edit("system/generateParticlesDict.yaml", "solitaryWave: {amplitude: 0.09, crest: 0.96}",
+           "solitaryWave: {amplitude: 0.09, crest: 0.96, theory: thirdOrder}");
+    c.edit("system/controlDict.yaml", "endTime: 2.6 ", "endTime: 0.42 ");
+    c.edit("system/controlDict.yaml", "writeInterval: 0.01 ", "writeInterval: 0.1 ");
+    c.generate();
+    ASSERT_EQ(c.solve(), 0);
+    const auto rows = readFit(c.dir() / "postProcessing/wave/0/wave.csv");
+    ASSERT_GT(rows.size(), 100u);
+    bool passed = false; // the crest's first pass beyond 1.5 m ends the window, as in table4
+    const auto [speed, meanA] = crestSpeed(rows, [&](const Row& r) {
+        passed = passed || r.crest > 1.5;
+        return !passed && r.crest >= 1.0;
+    });
+    // Grimshaw (1971) via Fenton (1972): c^2 / (g D) = 1 + eps - eps^2/20 - 3/70 eps^3.
+    constexpr double runUpDepth = 0.21;
+    constexpr double eps = 0.09 / runUpDepth;
+    const double third = std::sqrt(gravity * runUpDepth *
+                                   (1.0 + eps - eps * eps / 20.0 - 3.0 / 70.0 * eps * eps * eps));
+    RecordProperty("speedOverThirdOrder", std::to_string(speed / third));
+    std::cout << "third-order start: speed " << speed << " m/s, third order " << third << " m/s ("
+              << 100.0 * (speed / third - 1.0) << "%), mean fitted A " << meanA << " m\n";
+    EXPECT_NEAR(speed / third, 1.0, 0.01);
 }
