@@ -38,6 +38,21 @@ double VariationalProjection<Dim>::slope(const Kernel& kernel, double r, double 
 }
 
 template <int Dim>
+double VariationalProjection<Dim>::forcePeak(const Kernel& kernel, double re) {
+    constexpr int samples = 4096;
+    double peak = re / samples;
+    double largest = -slope(kernel, peak, re);
+    for (int k = 2; k < samples; ++k) {
+        const double r = re * k / samples;
+        if (const double force = -slope(kernel, r, re); force > largest) {
+            largest = force;
+            peak = r;
+        }
+    }
+    return peak;
+}
+
+template <int Dim>
 VariationalProjection<Dim>::VariationalProjection(const Kernel& kernel, double re, double l0,
                                                   Lattice lattice, double n0, double rho,
                                                   double regularisation)

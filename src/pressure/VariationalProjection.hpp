@@ -55,6 +55,13 @@ public:
     //  Table 1 is smooth inside re, so this is exact to about 1e-9 relative.
     static double slope(const Kernel& kernel, double r, double re);
 
+    //- The r in (0, re) where the pair force |w'(r)| is largest, sampled every re/4096. Closer
+    //  than that a pair is pushed apart less the closer it is (the kernels smooth at r = 0:
+    //  KF1-KF4 and KF6: 0.24, 0.28, 1/3, 1/2 and 1/3 re); near r = 0 where |w'| grows towards it
+    //  (KF5, down to its minDistanceRatio). docs/stability.md, "A falling body with a smooth kernel
+    //  and the variational pair".
+    static double forcePeak(const Kernel& kernel, double re);
+
 private:
     //- visit(j, r) for each neighbour j of f with 0 < r < re.
     template <class Visit>

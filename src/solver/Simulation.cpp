@@ -204,6 +204,36 @@ void Simulation<Dim>::readBodies() {
 }
 
 template <int Dim>
+void Simulation<Dim>::warnIfBodiesCanSqueezeFluidThroughWalls() const {
+    if (pressure_->variational() == nullptr) {
+        return;
+    }
+    // docs/stability.md, "A falling body with a smooth kernel and the variational pair"
+    const double l0 = schemes_.particleSpacing;
+    const double peak =
+        VariationalProjection<Dim>::forcePeak(*schemes_.kernel, schemes_.reNumberDensity()) / l0;
+    const double reach = schemes_.collision.enabled ? schemes_.collision.distance : 0.0;
+    if (reach >= peak) {
+        return;
+    }
+    const std::string collisions = schemes_.collision.enabled
+                                       ? fmt::format("collisions act within {:.2f} l0", reach)
+                                       : std::string("collisions are off");
+    const std::string others = "KF5, or projection: standard (system/mpsSolution.yaml)";
+    const std::string remedy =
+        peak < 1.0 ? fmt::format("Set collision: {{enabled: true, distance: {:.2f}}} or more, or "
+                                 "use {}",
+                                 std::ceil(100.0 * peak) / 100.0, others)
+                   : "Use " + others;
+    Log::warning("moving bodies with the variational projection and {}: its pair force is "
+                 "largest at {:.2f} l0 and weaker closer, and {} (system/mpsSchemes.yaml), so "
+                 "fluid squeezed between a body and a wall can be pushed through the wall. {} "
+                 "(docs/stability.md, \"A falling body with a smooth kernel and the variational "
+                 "pair\")",
+                 schemes_.kernel->name(), peak, collisions, remedy);
+}
+
+template <int Dim>
 void Simulation<Dim>::logSettings() const {
     for (const auto& d : dictionaries_) {
         d.logSettings();
@@ -214,6 +244,7 @@ void Simulation<Dim>::logSettings() const {
               particles_.count(ParticleKind::movingBody));
     if (bodies_) {
         bodies_->logSummary();
+        warnIfBodiesCanSqueezeFluidThroughWalls();
     }
     if (periodicity_.any()) {
         Log::info("periodic: {} (tank.periodic, system/generateParticlesDict.yaml)",

@@ -48,6 +48,9 @@ private:
     void writeStatus(Status status, const std::string& reason, double failureTime) const;
     //- Read constant/dynamicMotion.yaml when the case has one; refuse body particles without it.
     void readBodies();
+    //- With moving bodies and the variational projection: a warning when the kernel's pair force
+    //  peaks beyond the collisions' reach (VariationalProjection::forcePeak).
+    void warnIfBodiesCanSqueezeFluidThroughWalls() const;
     //- Largest fluid or moving-body speed, for the Courant limit and the log line.
     double largestSpeed() const;
     void logStageTimes() const;

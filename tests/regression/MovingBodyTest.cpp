@@ -98,3 +98,44 @@ TEST(MovingBody, BoxAtConstantSpeedPushesWaterWithoutAnyParticleCrossing) {
     ASSERT_GT(count, 0);
     EXPECT_GT(sum / count, 0.1) << "mean x-velocity of the water just ahead of the box";
 }
+
+// With a moving body, the variational projection and a kernel whose pair force peaks beyond
+// the collisions' reach (KF6: re/3 = 0.7 l0 at 2.1 l0), mpsFoam warns before it runs: that
+// combination pushed fluid through the wall under the Scott Russell box (docs/stability.md,
+// "A falling body with a smooth kernel and the variational pair"). Not for KF5, the standard
+// projection or collisions at the peak.
+TEST(MovingBody, VariationalProjectionWithASmoothKernelWarnsOfSqueezedFluid) {
+    struct Setting {
+        std::string kernel;
+        std::string distance;
+        bool variational;
+        bool warns;
+    };
+    for (const auto& s :
+         {Setting{"KF6", "0.5", true, true}, Setting{"KF6", "0.75", true, false},
+          Setting{"KF5", "0.5", true, false}, Setting{"KF6", "0.5", false, false}}) {
+        SCOPED_TRACE(s.kernel + ", collision distance " + s.distance +
+                     (s.variational ? ", variational" : ", standard"));
+        ScratchCase c(test::sourceDir() / "tutorials/scottRussellWaveGenerator");
+        makeTinyScottRussell(c);
+        c.edit("system/mpsSchemes.yaml", "kernel: KF5", "kernel: " + s.kernel);
+        c.edit("system/mpsSchemes.yaml", "distance: 0.5,", "distance: " + s.distance + ",");
+        if (s.variational) {
+            c.edit("system/mpsSolution.yaml", "pressure:\n",
+                   "pressure:\n  projection: variational\n");
+        }
+        c.generate();
+        testing::internal::CaptureStderr();
+        Log::setQuiet(true);
+        Simulation<2>({c.dir(), true}).logSettings();
+        Log::setQuiet(false);
+        const std::string err = testing::internal::GetCapturedStderr();
+        if (s.warns) {
+            EXPECT_NE(err.find("pair force is largest at 0.70 l0"), std::string::npos) << err;
+            EXPECT_NE(err.find("distance: 0.70}"), std::string::npos) << err;
+            EXPECT_NE(err.find("A falling body with a smooth kernel"), std::string::npos) << err;
+        } else {
+            EXPECT_EQ(err.find("pair force"), std::string::npos) << err;
+        }
+    }
+}

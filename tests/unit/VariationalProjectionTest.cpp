@@ -279,3 +279,14 @@ TEST(VariationalProjection, SelectedAndCheckedInTheDictionary) {
     const std::string unused = test::errorOf([&] { equation("variationalRegularisation: 0.1\n"); });
     EXPECT_NE(unused.find("variationalRegularisation"), std::string::npos) << unused;
 }
+
+// The pair force's peak: the cubic spline's slope, -12q + 18q^2 for q <= 1/2, is steepest at
+// q = 1/3 (re/3); the rational kernel's grows towards r = 0 down to where its weight is held
+// (minDistanceRatio, 0.01 re by default).
+TEST(VariationalProjection, ForcePeakIsAtAThirdOfTheRadiusForTheCubicSpline) {
+    const double re = 2.1 * test::spacing;
+    const auto spline = Kernel::New(Dictionary::fromString("kernel: KF6\n", "mpsSchemes.yaml"));
+    EXPECT_NEAR(VariationalProjection<2>::forcePeak(*spline, re), re / 3.0, re / 2048.0);
+    const auto rational = Kernel::New(Dictionary::fromString("kernel: KF5\n", "mpsSchemes.yaml"));
+    EXPECT_NEAR(VariationalProjection<2>::forcePeak(*rational, re), 0.01 * re, re / 2048.0);
+}
