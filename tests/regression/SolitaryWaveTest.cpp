@@ -47,6 +47,17 @@ std::vector<Row> readFit(const std::filesystem::path& file) {
     return rows;
 }
 
+// Runs the case to endTime (writing every 0.1 s) and returns its solitaryWaveFit rows.
+std::vector<Row> runAndReadFit(ScratchCase& c, const std::string& endTime) {
+    c.edit("system/controlDict.yaml", "endTime: 2.6 ", "endTime: " + endTime + " ");
+    c.edit("system/controlDict.yaml", "writeInterval: 0.01 ", "writeInterval: 0.1 ");
+    c.generate();
+    EXPECT_EQ(c.solve(), 0);
+    auto rows = readFit(c.dir() / "postProcessing/wave/0/wave.csv");
+    EXPECT_GT(rows.size(), 100u);
+    return rows;
+}
+
 struct CrestSpeed {
     double speed;     // [m/s]
     double amplitude; // mean fitted A over the rows used [m]
@@ -83,12 +94,8 @@ TEST(SolitaryWaveRegression, FlatBedWaveKeepsItsShapeAndTravelsAtTheSpeedOfEq36)
         << "functions:\n  wave:\n    type: solitaryWaveFit\n    level: 0.1\n    from: 0\n"
            "    to: 2.0\n";
     c.edit("system/mpsSchemes.yaml", "particleSpacing: 0.01", "particleSpacing: 0.005");
-    c.edit("system/controlDict.yaml", "endTime: 2.6 ", "endTime: 0.4 ");
-    c.edit("system/controlDict.yaml", "writeInterval: 0.01 ", "writeInterval: 0.1 ");
-    c.generate();
-    ASSERT_EQ(c.solve(), 0);
-    const auto rows = readFit(c.dir() / "postProcessing/wave/0/wave.csv");
-    ASSERT_GT(rows.size(), 100u);
+    const auto rows = runAndReadFit(c, "0.4");
+    ASSERT_FALSE(rows.empty());
 
     // The start is eq (34) on the lattice: A, x0 and l of eq (35) within a fraction of a spacing.
     const double l35 = std::sqrt(4.0 * depth * depth * depth / (3.0 * amplitude));
@@ -118,12 +125,8 @@ TEST(SolitaryWaveRegression, RunUpTutorialCarriesTheThirdOrderWaveAtItsSpeed) {
     ScratchCase c(test::sourceDir() / "tutorials/solitaryWaveRunup");
     c.edit("system/generateParticlesDict.yaml", "solitaryWave: {amplitude: 0.09, crest: 0.96}",
            "solitaryWave: {amplitude: 0.09, crest: 0.96, theory: thirdOrder}");
-    c.edit("system/controlDict.yaml", "endTime: 2.6 ", "endTime: 0.42 ");
-    c.edit("system/controlDict.yaml", "writeInterval: 0.01 ", "writeInterval: 0.1 ");
-    c.generate();
-    ASSERT_EQ(c.solve(), 0);
-    const auto rows = readFit(c.dir() / "postProcessing/wave/0/wave.csv");
-    ASSERT_GT(rows.size(), 100u);
+    const auto rows = runAndReadFit(c, "0.42");
+    ASSERT_FALSE(rows.empty());
     bool passed = false; // the crest's first pass beyond 1.5 m ends the window, as in table4
     const auto [speed, meanA] = crestSpeed(rows, [&](const Row& r) {
         passed = passed || r.crest > 1.5;
