@@ -366,8 +366,7 @@ Vector<Dim> ParticleGenerator<Dim>::cellCentre(const typename LatticeBox<Dim>::C
         return tank_.min + spacing_ * (c.template cast<double>().array() + 0.5).matrix();
     }
     Vector<Dim> x = tank_.min;
-    const bool odd = (c[1] % 2) != 0;
-    x[0] += spacing_ * (static_cast<double>(c[0]) + 0.5 + (odd ? 0.5 : 0.0));
+    x[0] += spacing_ * (static_cast<double>(c[0]) + 0.5 + rowOffset(lattice_, 1.0, c[1]));
     x[1] += spacing_ * (0.5 + rowPitch(lattice_, 1.0) * static_cast<double>(c[1]));
     return x;
 }

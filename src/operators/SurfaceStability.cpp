@@ -14,15 +14,6 @@
 
 namespace mps {
 
-namespace {
-
-//- The x offset of row r (the hexagonal lattice's odd rows are shifted by a/2).
-double rowOffset(Lattice lattice, double a, int r) {
-    return lattice == Lattice::hexagonal && ((r % 2) + 2) % 2 == 1 ? 0.5 * a : 0.0;
-}
-
-} // namespace
-
 SlabStiffness slabStiffness(const Kernel& kernel, double re, double a, Lattice lattice,
                             int fluidRows, int wallRows, double k) {
     if (fluidRows < 2 || wallRows < 0) {

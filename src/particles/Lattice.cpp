@@ -15,6 +15,10 @@ double rowPitch(Lattice lattice, double l0) {
     return lattice == Lattice::square ? l0 : 0.5 * std::sqrt(3.0) * l0;
 }
 
+double rowOffset(Lattice lattice, double l0, long row) {
+    return lattice == Lattice::hexagonal && row % 2 != 0 ? 0.5 * l0 : 0.0;
+}
+
 template <int Dim>
 double particleVolume(Lattice lattice, double l0) {
     // a hexagonal cell: a rhombus of side l0 and 60 degrees, l0 wide and one row pitch high

@@ -20,6 +20,9 @@ std::string latticeName(Lattice lattice);
 //  hexagonal lattice (rows of an equilateral triangle's height).
 double rowPitch(Lattice lattice, double l0);
 
+//- The x offset of row `row` (any sign): l0/2 on the hexagonal lattice's odd rows, else 0.
+double rowOffset(Lattice lattice, double l0, long row);
+
 //- Area (2D) or volume (3D) each particle of the lattice stands for: l0^Dim, or sqrt(3)/2 l0^2.
 template <int Dim>
 double particleVolume(Lattice lattice, double l0);
