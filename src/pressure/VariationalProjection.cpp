@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
+#include <limits>
 
 namespace mps {
 
@@ -40,9 +41,9 @@ double VariationalProjection<Dim>::slope(const Kernel& kernel, double r, double 
 template <int Dim>
 double VariationalProjection<Dim>::forcePeak(const Kernel& kernel, double re) {
     constexpr int samples = 4096;
-    double peak = re / samples;
-    double largest = -slope(kernel, peak, re);
-    for (int k = 2; k < samples; ++k) {
+    double peak = 0.0;
+    double largest = -std::numeric_limits<double>::infinity();
+    for (int k = 1; k < samples; ++k) {
         const double r = re * k / samples;
         if (const double force = -slope(kernel, r, re); force > largest) {
             largest = force;

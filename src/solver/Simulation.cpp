@@ -122,8 +122,8 @@ Simulation<Dim>::Simulation(const CaseOptions& options) : caseDir_(options.caseD
         checkParticleSpacing(particles_, schemes_.particleSpacing, startName, dictionaries_[1]);
     }
     // Dummies never move with the fluid, so their depth is judged at any start.
-    checkDummyDepth(particles_, schemes_.particleSpacing, schemes_.radiiInSpacings.largest(),
-                    schemes_.radiiInSpacings.largestKey(), startName, schemes_.lattice);
+    checkDummyDepth(particles_, schemes_.particleSpacing, schemes_.radiiInSpacings, startName,
+                    schemes_.lattice);
     checkInsidePeriod(particles_, periodicity_, startName);
     if (!particles_.hasScalarField(particleIdFieldName)) {
         auto& id = particles_.addScalarField(particleIdFieldName);
@@ -220,11 +220,12 @@ void Simulation<Dim>::warnIfBodiesCanSqueezeFluidThroughWalls() const {
                                        ? fmt::format("collisions act within {:.2f} l0", reach)
                                        : std::string("collisions are off");
     const std::string others = "KF5, or projection: standard (system/mpsSolution.yaml)";
+    const double suggested = std::ceil(100.0 * peak) / 100.0; // collision.distance is below 1
     const std::string remedy =
-        peak < 1.0 ? fmt::format("Set collision: {{enabled: true, distance: {:.2f}}} or more, or "
-                                 "use {}",
-                                 std::ceil(100.0 * peak) / 100.0, others)
-                   : "Use " + others;
+        suggested < 1.0
+            ? fmt::format("Set collision: {{enabled: true, distance: {:.2f}}} or more, or use {}",
+                          suggested, others)
+            : "Use " + others;
     Log::warning("moving bodies with the variational projection and {}: its pair force is "
                  "largest at {:.2f} l0 and weaker closer, and {} (system/mpsSchemes.yaml), so "
                  "fluid squeezed between a body and a wall can be pushed through the wall. {} "

@@ -128,8 +128,9 @@ int dummyDepth(const ParticleSet<Dim>& set, double l0, int limit) {
 }
 
 template <int Dim>
-void checkDummyDepth(const ParticleSet<Dim>& set, double l0, double largestRadius,
-                     const std::string& radiusKey, const std::string& where, Lattice lattice) {
+void checkDummyDepth(const ParticleSet<Dim>& set, double l0, const EffectiveRadii& radii,
+                     const std::string& where, Lattice lattice) {
+    const double largestRadius = radii.largest();
     const int required = ParticleGenerator<Dim>::requiredDummyLayers(largestRadius, lattice);
     if (set.count(ParticleKind::dummy) == 0 || required <= 0) {
         return;
@@ -140,7 +141,7 @@ void checkDummyDepth(const ParticleSet<Dim>& set, double l0, double largestRadiu
                                 "system/mpsSchemes.yaml: key '{}', the largest effective radius "
                                 "({} spacings), needs {}: regenerate the particles "
                                 "(mpsGenerateParticles, dummyLayers: auto) or lower the radius",
-                                where, depth, radiusKey, largestRadius, required));
+                                where, depth, radii.largestKey(), largestRadius, required));
     }
 }
 
@@ -156,9 +157,9 @@ template void checkHasFluid(const ParticleSet<2>&, const std::string&);
 template void checkHasFluid(const ParticleSet<3>&, const std::string&);
 template int dummyDepth(const ParticleSet<2>&, double, int);
 template int dummyDepth(const ParticleSet<3>&, double, int);
-template void checkDummyDepth(const ParticleSet<2>&, double, double, const std::string&,
+template void checkDummyDepth(const ParticleSet<2>&, double, const EffectiveRadii&,
                               const std::string&, Lattice);
-template void checkDummyDepth(const ParticleSet<3>&, double, double, const std::string&,
+template void checkDummyDepth(const ParticleSet<3>&, double, const EffectiveRadii&,
                               const std::string&, Lattice);
 
 } // namespace mps

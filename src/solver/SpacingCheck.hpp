@@ -1,5 +1,6 @@
 #pragma once
 
+#include "case/MpsSchemes.hpp"
 #include "core/Dictionary.hpp"
 #include "particles/Lattice.hpp"
 #include "particles/ParticleSet.hpp"
@@ -40,14 +41,12 @@ void checkHasFluid(const ParticleSet<Dim>& set, const std::string& where);
 template <int Dim>
 int dummyDepth(const ParticleSet<Dim>& set, double l0, int limit);
 
-//- Throws mps::Error, naming `where` and the system/mpsSchemes.yaml key `radiusKey`, when the
-//  particles have dummy layers but fewer than that largest effective radius `largestRadius`
-//  [spacings] needs
+//- Throws mps::Error, naming `where` and the system/mpsSchemes.yaml key of the largest of
+//  `radii` [spacings], when the particles have dummy layers but fewer than that radius needs
 //  (the generator's rule, ParticleGenerator::requiredDummyLayers: the outer walls' number
 //  density and pressure equation would miss neighbours).
 template <int Dim>
-void checkDummyDepth(const ParticleSet<Dim>& set, double l0, double largestRadius,
-                     const std::string& radiusKey, const std::string& where,
-                     Lattice lattice = Lattice::square);
+void checkDummyDepth(const ParticleSet<Dim>& set, double l0, const EffectiveRadii& radii,
+                     const std::string& where, Lattice lattice = Lattice::square);
 
 } // namespace mps
