@@ -47,20 +47,21 @@ std::vector<Row> readFit(const std::filesystem::path& file) {
     return rows;
 }
 
-// Runs the case to endTime (writing every 0.1 s) and returns its solitaryWaveFit rows.
-std::vector<Row> runAndReadFit(ScratchCase& c, const std::string& endTime) {
+// Runs the case to endTime (writing every 0.1 s) and reads its solitaryWaveFit rows; call it
+// in ASSERT_NO_FATAL_FAILURE (a failed run stops the test).
+void runAndReadFit(ScratchCase& c, const std::string& endTime, std::vector<Row>& rows) {
     c.edit("system/controlDict.yaml", "endTime: 2.6 ", "endTime: " + endTime + " ");
     c.edit("system/controlDict.yaml", "writeInterval: 0.01 ", "writeInterval: 0.1 ");
     c.generate();
-    EXPECT_EQ(c.solve(), 0);
-    auto rows = readFit(c.dir() / "postProcessing/wave/0/wave.csv");
-    EXPECT_GT(rows.size(), 100u);
-    return rows;
+    ASSERT_EQ(c.solve(), 0);
+    rows = readFit(c.dir() / "postProcessing/wave/0/wave.csv");
+    ASSERT_GT(rows.size(), 100u);
 }
 
 struct CrestSpeed {
     double speed;     // [m/s]
     double amplitude; // mean fitted A over the rows used [m]
+    int points;       // rows used
 };
 
 // Least squares of the fitted crest over time, on the rows that `use` accepts.
@@ -77,8 +78,7 @@ CrestSpeed crestSpeed(const std::vector<Row>& rows, Use use) {
             meanA += r.amplitude;
         }
     }
-    EXPECT_GT(n, 50);
-    return {(n * stx - st * sx) / (n * stt - st * st), meanA / n};
+    return {(n * stx - st * sx) / (n * stt - st * st), meanA / n, static_cast<int>(n)};
 }
 
 } // namespace
@@ -94,8 +94,8 @@ TEST(SolitaryWaveRegression, FlatBedWaveKeepsItsShapeAndTravelsAtTheSpeedOfEq36)
         << "functions:\n  wave:\n    type: solitaryWaveFit\n    level: 0.1\n    from: 0\n"
            "    to: 2.0\n";
     c.edit("system/mpsSchemes.yaml", "particleSpacing: 0.01", "particleSpacing: 0.005");
-    const auto rows = runAndReadFit(c, "0.4");
-    ASSERT_FALSE(rows.empty());
+    std::vector<Row> rows;
+    ASSERT_NO_FATAL_FAILURE(runAndReadFit(c, "0.4", rows));
 
     // The start is eq (34) on the lattice: A, x0 and l of eq (35) within a fraction of a spacing.
     const double l35 = std::sqrt(4.0 * depth * depth * depth / (3.0 * amplitude));
@@ -104,7 +104,9 @@ TEST(SolitaryWaveRegression, FlatBedWaveKeepsItsShapeAndTravelsAtTheSpeedOfEq36)
     EXPECT_NEAR(rows.front().lengthScale, l35, 0.05 * l35);
 
     // Speed over t in [0.1, 0.4] s (after the start).
-    const auto [speed, meanA] = crestSpeed(rows, [](const Row& r) { return r.time >= 0.1; });
+    const auto [speed, meanA, points] =
+        crestSpeed(rows, [](const Row& r) { return r.time >= 0.1; });
+    ASSERT_GT(points, 50);
     const double eq36 = std::sqrt(gravity * depth) * (1.0 + meanA / (2.0 * depth));
     RecordProperty("speedOverEq36", std::to_string(speed / eq36));
     std::cout << "solitary wave: speed " << speed
@@ -125,13 +127,14 @@ TEST(SolitaryWaveRegression, RunUpTutorialCarriesTheThirdOrderWaveAtItsSpeed) {
     ScratchCase c(test::sourceDir() / "tutorials/solitaryWaveRunup");
     c.edit("system/generateParticlesDict.yaml", "solitaryWave: {amplitude: 0.09, crest: 0.96}",
            "solitaryWave: {amplitude: 0.09, crest: 0.96, theory: thirdOrder}");
-    const auto rows = runAndReadFit(c, "0.42");
-    ASSERT_FALSE(rows.empty());
+    std::vector<Row> rows;
+    ASSERT_NO_FATAL_FAILURE(runAndReadFit(c, "0.42", rows));
     bool passed = false; // the crest's first pass beyond 1.5 m ends the window, as in table4
-    const auto [speed, meanA] = crestSpeed(rows, [&](const Row& r) {
+    const auto [speed, meanA, points] = crestSpeed(rows, [&](const Row& r) {
         passed = passed || r.crest > 1.5;
         return !passed && r.crest >= 1.0;
     });
+    ASSERT_GT(points, 50);
     // Grimshaw (1971) via Fenton (1972): c^2 / (g D) = 1 + eps - eps^2/20 - 3/70 eps^3.
     constexpr double runUpDepth = 0.21;
     constexpr double eps = 0.09 / runUpDepth;

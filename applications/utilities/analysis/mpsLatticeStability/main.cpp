@@ -4,7 +4,7 @@
 // (operators/LatticeStability.hpp): negative means the loaded lattice shears by itself, the
 // still tank's instability (docs/stability.md "Which lattices a kernel holds"). With --slab N
 // it analyses instead a still layer of N rows on the hexagonal lattice over walls, its top row
-// free (operators/SurfaceStability.hpp; docs/stability.md "The free surface").
+// free (operators/SurfaceStability.hpp; docs/stability.md "The free surface and the bed").
 
 #include "core/Application.hpp"
 #include "core/Dictionary.hpp"
