@@ -15,26 +15,6 @@ GaussianKernel::GaussianKernel(double alpha, Form form) : alpha_(alpha), form_(f
     scale_ = form == Form::shifted ? 1.0 / (1.0 - tail_) : 1.0;
 }
 
-double GaussianKernel::weight(double r, double re) const {
-    if (r >= re) {
-        return 0.0;
-    }
-    const double s = r / (alpha_ * re);
-    const double g = std::exp(-s * s); // Table 1 of the paper, KF1
-    // Shifted EFG form (Belytschko et al. 1996): continuous at re.
-    return form_ == Form::shifted ? (g - tail_) * scale_ : g;
-}
-
-double GaussianKernel::derivative(double r, double re) const {
-    if (r >= re) {
-        return 0.0;
-    }
-    const double scale = alpha_ * re;
-    const double s = r / scale;
-    const double slope = -2.0 * s * std::exp(-s * s) / scale; // d/dr of KF1
-    return form_ == Form::shifted ? slope * scale_ : slope;
-}
-
 namespace {
 
 const std::string formNames[] = {"shifted", "literal"};

@@ -2,6 +2,8 @@
 
 #include "kernels/Kernel.hpp"
 
+#include <cmath>
+
 namespace mps {
 
 //- KF1 (Belytschko et al. 1996 in Table 1 of the paper): a Gaussian of width alpha re cut at re.
@@ -10,7 +12,7 @@ namespace mps {
 //  at re. The default `shifted` form subtracts that tail and rescales so w(0) = 1 and
 //  w(re) = 0: (e^{-(q/alpha)^2} - e^{-1/alpha^2}) / (1 - e^{-1/alpha^2}). `literal` keeps the
 //  printed form (with its jump). alpha = 1/3 makes it the SPH Gaussian e^{-(r/h)^2} cut at 3h.
-class GaussianKernel final : public KernelWeights<GaussianKernel> {
+class GaussianKernel final : public Kernel {
 public:
     enum class Form { shifted, literal };
 
@@ -29,5 +31,27 @@ private:
     double tail_;  // e^{-1/alpha^2} = printed w(re-)
     double scale_; // 1/(1 - tail) for the shifted form, 1 for the literal one
 };
+
+//- weight() and derivative() inline: pair loops call them on the concrete class
+//  (KernelDispatch.hpp).
+inline double GaussianKernel::weight(double r, double re) const {
+    if (r >= re) {
+        return 0.0;
+    }
+    const double s = r / (alpha_ * re);
+    const double g = std::exp(-s * s); // Table 1 of the paper, KF1
+    // Shifted EFG form (Belytschko et al. 1996): continuous at re.
+    return form_ == Form::shifted ? (g - tail_) * scale_ : g;
+}
+
+inline double GaussianKernel::derivative(double r, double re) const {
+    if (r >= re) {
+        return 0.0;
+    }
+    const double scale = alpha_ * re;
+    const double s = r / scale;
+    const double slope = -2.0 * s * std::exp(-s * s) / scale; // d/dr of KF1
+    return form_ == Form::shifted ? slope * scale_ : slope;
+}
 
 } // namespace mps

@@ -4,9 +4,7 @@
 #include "core/Registry.hpp"
 
 #include <cstddef>
-#include <cstdint>
 #include <memory>
-#include <span>
 #include <string>
 
 namespace mps {
@@ -33,14 +31,6 @@ public:
     //  what needs the kernel's slope (the Fickian shifting's concentration gradient).
     virtual double derivative(double r, double re) const = 0;
 
-    //- The pairs of a row that lie within re, compacted: for each k with rMin < r[k] < re, in
-    //  order, pair[m] = k and w[m] = w(r[k], re) (divided by r[k]^2 when overSquare); returns
-    //  their count m. How the operators take their weights (Neighbourhood): one virtual call for
-    //  a row where weight() would be one a pair. Implemented once for every kernel by
-    //  KernelWeights; pair and w must hold r.size() entries.
-    virtual std::size_t weightsWithin(std::span<const double> r, double re, double rMin,
-                                      bool overSquare, std::uint32_t* pair, double* w) const = 0;
-
     //- Table 1 id: "KF1" .. "KF6".
     virtual std::string name() const = 0;
 
@@ -50,27 +40,6 @@ public:
     //- As New, with `defaultName` when the key is absent (function objects' smoothing kernels).
     static std::unique_ptr<Kernel> NewOrDefault(const Dictionary& dict,
                                                 const std::string& defaultName);
-};
-
-//- The base of a kernel class K (`class K final : public KernelWeights<K>`): weightsWithin() as a
-//  loop over K's own weight(), which the compiler sees whole and inlines (no virtual call a pair).
-template <class K>
-class KernelWeights : public Kernel {
-public:
-    std::size_t weightsWithin(std::span<const double> r, double re, double rMin, bool overSquare,
-                              std::uint32_t* pair, double* w) const final {
-        const K& kernel = static_cast<const K&>(*this);
-        std::size_t m = 0;
-        for (std::size_t k = 0; k < r.size(); ++k) {
-            const double rk = r[k];
-            if (rk > rMin && rk < re) {
-                const double wk = kernel.K::weight(rk, re);
-                pair[m] = static_cast<std::uint32_t>(k);
-                w[m++] = overSquare ? wk / (rk * rk) : wk;
-            }
-        }
-        return m;
-    }
 };
 
 } // namespace mps

@@ -15,7 +15,7 @@ namespace mps {
 //    (w(0) = 14.375).
 //  The other literal reading (s = r/re, support 5/2 re) is `rescaled` with re multiplied by
 //  5/2, so it needs no option of its own. The constant 96/(1199 pi) is dropped.
-class QuarticSplineKernel final : public KernelWeights<QuarticSplineKernel> {
+class QuarticSplineKernel final : public Kernel {
 public:
     enum class Support { rescaled, literal };
 
@@ -31,5 +31,41 @@ private:
     Support support_;
     double sPerQ_; // s = sPerQ_ r/re
 };
+
+//- weight() and derivative() inline: pair loops call them on the concrete class
+//  (KernelDispatch.hpp).
+inline double QuarticSplineKernel::weight(double r, double re) const {
+    if (r >= re) {
+        return 0.0;
+    }
+    const double s = sPerQ_ * r / re;
+    const auto pow4 = [](double a) { return (a * a) * (a * a); };
+    // Table 1 of the paper, KF2 (M5 spline), pieces in s
+    double w = pow4(2.5 - s);
+    if (s < 1.5) {
+        w -= 5.0 * pow4(1.5 - s);
+    }
+    if (s < 0.5) {
+        w += 10.0 * pow4(0.5 - s);
+    }
+    return w;
+}
+
+inline double QuarticSplineKernel::derivative(double r, double re) const {
+    if (r >= re) {
+        return 0.0;
+    }
+    const double s = sPerQ_ * r / re;
+    const auto pow3 = [](double a) { return a * a * a; };
+    // d/ds of KF2's pieces, times ds/dr
+    double slope = -4.0 * pow3(2.5 - s);
+    if (s < 1.5) {
+        slope += 20.0 * pow3(1.5 - s);
+    }
+    if (s < 0.5) {
+        slope -= 40.0 * pow3(0.5 - s);
+    }
+    return slope * sPerQ_ / re;
+}
 
 } // namespace mps

@@ -14,22 +14,6 @@ RationalKernel::RationalKernel(double minDistanceRatio) : minDistanceRatio_(minD
     }
 }
 
-double RationalKernel::weight(double r, double re) const {
-    if (r >= re) {
-        return 0.0;
-    }
-    const double q = std::max(r / re, minDistanceRatio_);
-    return 1.0 / q - 1.0; // KO96 re/r - 1 (Table 1 of the paper, KF5, corrected)
-}
-
-double RationalKernel::derivative(double r, double re) const {
-    if (r >= re || r / re < minDistanceRatio_) {
-        return 0.0; // w is held at its clamp below minDistanceRatio re
-    }
-    const double q = r / re;
-    return -1.0 / (q * q * re); // d/dr of KF5: -re/r^2
-}
-
 namespace {
 
 RegisterModel<Kernel::Registry> registerRational{

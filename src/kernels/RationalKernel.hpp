@@ -2,6 +2,8 @@
 
 #include "kernels/Kernel.hpp"
 
+#include <algorithm>
+
 namespace mps {
 
 //- KF5 ("Oak institute" in Table 1 of the paper): the standard MPS weight of Koshizuka & Oka
@@ -12,7 +14,7 @@ namespace mps {
 //  minDistanceRatio * re (default 0.01, where w = 99, about 15 n0 at re = 2.1 l0): the guard
 //  only binds far inside the collision distance (0.5 l0 ~ 0.24 re), keeps w finite, continuous
 //  and non-increasing.
-class RationalKernel final : public KernelWeights<RationalKernel> {
+class RationalKernel final : public Kernel {
 public:
     static constexpr double defaultMinDistanceRatio = 0.01;
 
@@ -27,5 +29,23 @@ public:
 private:
     double minDistanceRatio_;
 };
+
+//- weight() and derivative() inline: pair loops call them on the concrete class
+//  (KernelDispatch.hpp).
+inline double RationalKernel::weight(double r, double re) const {
+    if (r >= re) {
+        return 0.0;
+    }
+    const double q = std::max(r / re, minDistanceRatio_);
+    return 1.0 / q - 1.0; // KO96 re/r - 1 (Table 1 of the paper, KF5, corrected)
+}
+
+inline double RationalKernel::derivative(double r, double re) const {
+    if (r >= re || r / re < minDistanceRatio_) {
+        return 0.0; // w is held at its clamp below minDistanceRatio re
+    }
+    const double q = r / re;
+    return -1.0 / (q * q * re); // d/dr of KF5: -re/r^2
+}
 
 } // namespace mps

@@ -29,18 +29,14 @@ void fluidLaplacians(const ParticleSet<Dim>& set, const Neighbourhood<Dim>& pair
         if (kinds[i] != ParticleKind::fluid) {
             return; // next particle
         }
-        const auto neighbours = pairs.list().of(i);
-        RowBuffer buffer;
-        const auto row = pairs.laplacianRow(i, buffer);
         double sumK = 0.0;
         double sumEps = 0.0;
-        for (std::size_t m = 0; m < row.size(); ++m) {
-            const auto j = static_cast<std::size_t>(neighbours[row.pair[m]]);
+        pairs.forLaplacianPairs(i, [&](std::size_t j, double w) {
             if (kinds[j] == ParticleKind::fluid) {
-                sumK += (k[j] - k[i]) * row.weight[m];
-                sumEps += (eps[j] - eps[i]) * row.weight[m];
+                sumK += (k[j] - k[i]) * w;
+                sumEps += (eps[j] - eps[i]) * w;
             }
-        }
+        });
         lapK[i] = factor * sumK;
         lapEps[i] = factor * sumEps;
     });

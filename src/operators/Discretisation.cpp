@@ -18,9 +18,9 @@ const char* EffectiveRadii::largestKey() const {
 template <int Dim>
 Discretisation<Dim>::Discretisation(const Kernel& kernel, double spacing,
                                     const EffectiveRadii& radiiInSpacings, Lattice lattice)
-    : kernel_(&kernel), spacing_(spacing), radii_(radiiInSpacings), lattice_(lattice),
-      numberDensity_(at(radii_.numberDensity)), gradient_(at(radii_.gradient)),
-      laplacian_(at(radii_.laplacian)) {}
+    : kernel_(&kernel), kernelType_(kernelTypeOf(kernel)), spacing_(spacing),
+      radii_(radiiInSpacings), lattice_(lattice), numberDensity_(at(radii_.numberDensity)),
+      gradient_(at(radii_.gradient)), laplacian_(at(radii_.laplacian)) {}
 
 template <int Dim>
 OperatorRadius Discretisation<Dim>::at(double radiusInSpacings) const {

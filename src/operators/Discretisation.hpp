@@ -1,6 +1,6 @@
 #pragma once
 
-#include "kernels/Kernel.hpp"
+#include "kernels/KernelDispatch.hpp"
 #include "operators/ReferenceDensity.hpp"
 #include "particles/Lattice.hpp"
 
@@ -37,6 +37,12 @@ public:
                    Lattice lattice = Lattice::square);
 
     const Kernel& kernel() const { return *kernel_; }
+    //- f(the kernel as its own class): a pair loop inside f calls its weight() and derivative()
+    //  inline, with no virtual call a pair (KernelDispatch.hpp).
+    template <class F>
+    decltype(auto) withKernel(F&& f) const {
+        return withKernelType(*kernel_, kernelType_, f);
+    }
     double spacing() const { return spacing_; }
     Lattice lattice() const { return lattice_; }
     const EffectiveRadii& radiiInSpacings() const { return radii_; }
@@ -56,6 +62,7 @@ private:
     OperatorRadius at(double radiusInSpacings) const;
 
     const Kernel* kernel_;
+    KernelType kernelType_;
     double spacing_;
     EffectiveRadii radii_;
     Lattice lattice_;

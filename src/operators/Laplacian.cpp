@@ -24,7 +24,7 @@ void laplacianOf(const Neighbourhood<Dim>& pairs, std::span<const T> phi, std::s
         } else {
             sum = T::Zero();
         }
-        detail::forLaplacianPairs(pairs, i, [&](std::size_t j, double w) {
+        pairs.forLaplacianPairs(i, [&](std::size_t j, double w) {
             sum += (phi[j] - phi[i]) * w; // eq (8), phi_j - phi_i
         });
         result[i] = factor * sum;

@@ -11,10 +11,9 @@ void numberDensity(const Neighbourhood<Dim>& pairs, std::span<double> n) {
     pairs.require(Neighbourhood<Dim>::numberDensity, "number density");
     parallelFor(pairs.size(), [&](std::size_t i) {
         double sum = 0.0;
-        RowBuffer buffer;
-        for (const double w : pairs.numberDensityRow(i, buffer).weight) {
+        pairs.forNumberDensityPairs(i, [&](std::size_t, double w) {
             sum += w; // eq (3)
-        }
+        });
         n[i] = sum;
     });
 }

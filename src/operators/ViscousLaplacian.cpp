@@ -32,7 +32,7 @@ void viscousLaplacian(const Neighbourhood<Dim>& pairs, std::span<const double> n
     pairs.require(Neighbourhood<Dim>::laplacian, "viscous laplacian");
     parallelFor(list.size(), [&](std::size_t i) {
         Vector<Dim> sum = Vector<Dim>::Zero();
-        detail::forLaplacianPairs(pairs, i, [&](std::size_t j, double w) {
+        pairs.forLaplacianPairs(i, [&](std::size_t j, double w) {
             const double total = nu[i] + nu[j];
             const double pairNu = mean == ViscosityMean::arithmetic ? 0.5 * total
                                   : total > 0.0                     ? 2.0 * nu[i] * nu[j] / total

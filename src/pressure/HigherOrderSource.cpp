@@ -40,7 +40,6 @@ public:
                                     b.size(), in.nPrevious.size(), n, in.dt, in.n0()));
         }
         const auto& discretisation = in.pairs.discretisation();
-        const Kernel& kernel = discretisation.kernel();
         const double re = discretisation.numberDensity().re;
         const double rateFactor = 1.0 / (normaliser(discretisation) * in.dt);
         const double densityFactor = densityRelaxation_ / (in.n0() * in.dt * in.dt);
@@ -48,20 +47,22 @@ public:
         const auto& u = in.set.velocities();
         const auto& kinds = in.set.kinds();
         const NeighbourList& list = in.pairs.list();
-        withPairDisplacement<Dim>(list, [&](const auto& delta) {
-            parallelFor(n, [&](std::size_t i) {
-                if (kinds[i] == ParticleKind::dummy) {
-                    b[i] = 0.0;
-                    return;
-                }
-                double rate = 0.0;
-                detail::forPairsWithin<Dim>(
-                    list, x, i, re, delta, [&](std::size_t j, double r, const Vector<Dim>& e) {
-                        // KG2009: w'(r) (r_ij . u_ij) / r
-                        rate += kernel.derivative(r, re) * e.dot(u[j] - u[i]);
-                    });
-                // KG2009 HS, with the density term of Tanaka & Masunaga 2010
-                b[i] = rateFactor * rate + densityFactor * (in.nPrevious[i] - in.n0());
+        discretisation.withKernel([&](const auto& kernel) {
+            withPairDisplacement<Dim>(list, [&](const auto& delta) {
+                parallelFor(n, [&](std::size_t i) {
+                    if (kinds[i] == ParticleKind::dummy) {
+                        b[i] = 0.0;
+                        return;
+                    }
+                    double rate = 0.0;
+                    detail::forPairsWithin<Dim>(
+                        list, x, i, re, delta, [&](std::size_t j, double r, const Vector<Dim>& e) {
+                            // KG2009: w'(r) (r_ij . u_ij) / r
+                            rate += kernel.derivative(r, re) * e.dot(u[j] - u[i]);
+                        });
+                    // KG2009 HS, with the density term of Tanaka & Masunaga 2010
+                    b[i] = rateFactor * rate + densityFactor * (in.nPrevious[i] - in.n0());
+                });
             });
         });
     }

@@ -84,22 +84,17 @@ void PressureMatrix::assemble(std::span<const ParticleKind> kinds,
         const auto i = static_cast<std::size_t>(particleOf_[kk]);
         Index at = rowStart_[kk];
         outer[k] = at;
-        const auto neighbours = list.of(i);
-        RowBuffer buffer;
-        const auto row = pairs.laplacianRow(i, buffer); // the pairs within re_lap, in column order
         double sumW = 0.0;
         Index diagonal = -1;
-        for (std::size_t q = 0; q < row.size(); ++q) {
-            const auto j = static_cast<std::size_t>(neighbours[row.pair[q]]);
+        pairs.forLaplacianPairs(i, [&](std::size_t j, double w) { // in column order
             if (kinds[j] == ParticleKind::dummy) {
-                continue;
+                return;
             }
-            const double w = row.weight[q];
             sumW += w; // eq (8): every non-dummy neighbour adds to A_ii
             const Index col = unknownOf_[j];
             if (col < 0) {
                 touchesSurface_[kk] = 1; // P_j = 0: no column
-                continue;
+                return;
             }
             if (diagonal < 0 && col > k) {
                 diagonal = at;
@@ -107,7 +102,7 @@ void PressureMatrix::assemble(std::span<const ParticleKind> kinds,
             }
             inner[at] = col;
             values[at++] = -laplacianCoefficient * w; // eq (8): A_ij = -c w_ij
-        }
+        });
         if (diagonal < 0) {
             diagonal = at;
             inner[at++] = k;

@@ -25,23 +25,24 @@ private:
         const auto& x = set.positions();
         const auto& u = set.velocities();
         const auto& kinds = set.kinds();
-        const Kernel& kernel = this->discretisation().kernel();
         const double re = this->radius();
         const double n0 = this->discretisation().numberDensity().n0;
         const double h = 0.5 * re;
-        withPairDisplacement<Dim>(list, [&](const auto& delta) {
-            parallelFor(set.size(), [&](std::size_t i) {
-                if (kinds[i] != ParticleKind::fluid) {
-                    return;
-                }
-                Vector<Dim> gradC = Vector<Dim>::Zero();
-                detail::forPairsWithin<Dim>(
-                    list, x, i, re, delta, [&](std::size_t, double r, const Vector<Dim>& e) {
-                        gradC -= kernel.derivative(r, re) * e; // grad_i w(r_ij) = -w'(r) e_ij
-                    });
-                gradC /= n0;                                          // Lind et al. 2012: C = n/n0
-                const double D = coefficient_ * h * u[i].norm() * dt; // Skillen et al. eq (13)
-                dr[i] = -D * gradC;                                   // Lind et al. 2012
+        this->discretisation().withKernel([&](const auto& kernel) {
+            withPairDisplacement<Dim>(list, [&](const auto& delta) {
+                parallelFor(set.size(), [&](std::size_t i) {
+                    if (kinds[i] != ParticleKind::fluid) {
+                        return;
+                    }
+                    Vector<Dim> gradC = Vector<Dim>::Zero();
+                    detail::forPairsWithin<Dim>(
+                        list, x, i, re, delta, [&](std::size_t, double r, const Vector<Dim>& e) {
+                            gradC -= kernel.derivative(r, re) * e; // grad_i w(r_ij) = -w'(r) e_ij
+                        });
+                    gradC /= n0; // Lind et al. 2012: C = n/n0
+                    const double D = coefficient_ * h * u[i].norm() * dt; // Skillen et al. eq (13)
+                    dr[i] = -D * gradC;                                   // Lind et al. 2012
+                });
             });
         });
     }

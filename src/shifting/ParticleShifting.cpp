@@ -71,32 +71,33 @@ void ParticleShifting<Dim>::keepOnSurface(const ParticleSet<Dim>& set, const Nei
                                           std::span<const std::uint8_t> surface) {
     const auto& x = set.positions();
     const auto& kinds = set.kinds();
-    const Kernel& kernel = discretisation_->kernel();
     const double re = radius_;
     // Below this the neighbours' pull has no direction: no normal, so no shift.
     const double noDirection = 1e-3 * discretisation_->numberDensity().n0;
-    withPairDisplacement<Dim>(list, [&](const auto& delta) {
-        parallelFor(set.size(), [&](std::size_t i) {
-            if (kinds[i] != ParticleKind::fluid) {
-                return;
-            }
-            bool nearSurface = surface[i] != 0;
-            Vector<Dim> pull = Vector<Dim>::Zero(); // toward the neighbours: minus the normal
-            detail::forPairsWithin<Dim>(list, x, i, re, delta,
-                                        [&](std::size_t j, double r, const Vector<Dim>& e) {
-                                            nearSurface = nearSurface || surface[j] != 0;
-                                            pull += kernel.weight(r, re) * e;
-                                        });
-            if (!nearSurface) {
-                return;
-            }
-            const double length = pull.norm();
-            if (length < noDirection) {
-                dr_[i].setZero();
-                return;
-            }
-            const Vector<Dim> normal = -pull / length;
-            dr_[i] -= dr_[i].dot(normal) * normal; // Lind et al. 2012: (I - n n) dr
+    discretisation_->withKernel([&](const auto& kernel) {
+        withPairDisplacement<Dim>(list, [&](const auto& delta) {
+            parallelFor(set.size(), [&](std::size_t i) {
+                if (kinds[i] != ParticleKind::fluid) {
+                    return;
+                }
+                bool nearSurface = surface[i] != 0;
+                Vector<Dim> pull = Vector<Dim>::Zero(); // toward the neighbours: minus the normal
+                detail::forPairsWithin<Dim>(list, x, i, re, delta,
+                                            [&](std::size_t j, double r, const Vector<Dim>& e) {
+                                                nearSurface = nearSurface || surface[j] != 0;
+                                                pull += kernel.weight(r, re) * e;
+                                            });
+                if (!nearSurface) {
+                    return;
+                }
+                const double length = pull.norm();
+                if (length < noDirection) {
+                    dr_[i].setZero();
+                    return;
+                }
+                const Vector<Dim> normal = -pull / length;
+                dr_[i] -= dr_[i].dot(normal) * normal; // Lind et al. 2012: (I - n n) dr
+            });
         });
     });
 }
@@ -106,22 +107,23 @@ void ParticleShifting<Dim>::correctVelocities(ParticleSet<Dim>& set, const Neigh
     const auto& x = set.positions();
     auto& u = set.velocities();
     const auto& kinds = set.kinds();
-    const Kernel& kernel = discretisation_->kernel();
     const double re = radius_;
     const double factor = Dim / discretisation_->numberDensity().n0;
     du_.assign(set.size(), Vector<Dim>::Zero());
-    withPairDisplacement<Dim>(list, [&](const auto& delta) {
-        parallelFor(set.size(), [&](std::size_t i) {
-            if (kinds[i] != ParticleKind::fluid || dr_[i] == Vector<Dim>::Zero()) {
-                return;
-            }
-            Vector<Dim> sum = Vector<Dim>::Zero();
-            detail::forPairsWithin<Dim>(
-                list, x, i, re, delta, [&](std::size_t j, double r, const Vector<Dim>& e) {
-                    // eq (6) on each component, times dr: (u_j - u_i) (r_ij . dr) w / r^2
-                    sum += (kernel.weight(r, re) * e.dot(dr_[i]) / r) * (u[j] - u[i]);
-                });
-            du_[i] = factor * sum;
+    discretisation_->withKernel([&](const auto& kernel) {
+        withPairDisplacement<Dim>(list, [&](const auto& delta) {
+            parallelFor(set.size(), [&](std::size_t i) {
+                if (kinds[i] != ParticleKind::fluid || dr_[i] == Vector<Dim>::Zero()) {
+                    return;
+                }
+                Vector<Dim> sum = Vector<Dim>::Zero();
+                detail::forPairsWithin<Dim>(
+                    list, x, i, re, delta, [&](std::size_t j, double r, const Vector<Dim>& e) {
+                        // eq (6) on each component, times dr: (u_j - u_i) (r_ij . dr) w / r^2
+                        sum += (kernel.weight(r, re) * e.dot(dr_[i]) / r) * (u[j] - u[i]);
+                    });
+                du_[i] = factor * sum;
+            });
         });
     });
     parallelFor(set.size(), [&](std::size_t i) { u[i] += du_[i]; });
