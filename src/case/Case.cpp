@@ -68,7 +68,8 @@ template <int Dim>
 const Periodicity& Case<Dim>::periodicity() {
     if (!periodicity_) {
         const auto& s = schemes();
-        periodicity_ = readCasePeriodicity<Dim>(dir_, s.particleSpacing, s.reLargest());
+        periodicity_ =
+            readCasePeriodicity<Dim>(dir_, s.particleSpacing, s.reLargest(), s.particleSpacingAt);
     }
     return *periodicity_;
 }
@@ -147,6 +148,7 @@ FunctionObjectContext Case<Dim>::functionObjectContext(double startTime) {
     FunctionObjectContext context{dir_,      startTime,      s.particleSpacing,
                                   fluid.rho, fluid.g.norm(), s.lattice};
     context.timePrecision = control().writePrecision;
+    context.nu = fluid.nu;
     return context;
 }
 

@@ -13,6 +13,7 @@ template <int Dim>
 MpsSchemes<Dim> MpsSchemes<Dim>::read(const Dictionary& dict) {
     MpsSchemes s;
     s.particleSpacing = dict.get("particleSpacing", Range::positive());
+    s.particleSpacingAt = dict.location("particleSpacing");
     s.kernel = Kernel::New(dict);
     // The lattice the generator puts particles on and the reference values are summed over
     // (docs/numerics-particles.md "Hexagonal lattice").

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 
 namespace mps {
 
@@ -21,7 +22,8 @@ class Dictionary;
 //  the unknown-key check always sees every key; every model it names is built here.
 template <int Dim>
 struct MpsSchemes {
-    double particleSpacing = 0.0; // l0 [m], the nearest-neighbour distance of the lattice
+    double particleSpacing = 0.0;  // l0 [m], the nearest-neighbour distance of the lattice
+    std::string particleSpacingAt; // where it is written (file:line:col), for messages
     Lattice lattice = Lattice::square;
     std::unique_ptr<Kernel> kernel;
     EffectiveRadii radiiInSpacings;

@@ -26,6 +26,7 @@ struct FunctionObjectContext {
     double rho = 1000.0;
     double gravity = 9.81;             // |g|
     Lattice lattice = Lattice::square; // what the generated particles sit on
+    double nu = 0.0;                   // the fluid's kinematic viscosity [m^2/s]
     //- The folder of the tables, postProcessing/<name>/<tablesName>/ ("" = timeName(startTime)):
     //  a continued run writes into the folder of the run it continues (RunTime::tablesName)...
     std::string tablesName{};

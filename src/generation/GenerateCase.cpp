@@ -108,8 +108,12 @@ void generateCase(const CaseOptions& options) {
     // below it would be taken for a surface particle by the solver.
     constexpr double beta = 0.97;
     const auto walls = checkWallCompleteness(generator, schemes, beta);
-    Log::info("walls with the tank full: min n/n0 = {:.6f} (n0 = {:.6g})", walls.minRatio,
-              walls.n0);
+    if (particles.count(ParticleKind::wall) == 0) {
+        Log::info("no wall particles (every axis periodic)");
+    } else {
+        Log::info("walls with the tank full: min n/n0 = {:.6f} (n0 = {:.6g})", walls.minRatio,
+                  walls.n0);
+    }
     if (walls.belowBeta > 0) {
         Log::warning("{} wall particles have n/n0 < {} even with the tank full: add dummy "
                      "layers (tank.dummyLayers)",

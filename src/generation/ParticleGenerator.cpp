@@ -46,7 +46,15 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
     tank_.openTop = tank.getOrDefault("openTop", true);
     tank_.wallLayers = tank.getIntOrDefault("wallLayers", 2, Range::closed(1, 10));
     // Before the tank's own size checks, so that a period off the lattice is reported as such.
-    tank_.periodicity = readTankPeriodicity<Dim>(tank, spacing_, schemes.reLargest());
+    tank_.periodicity =
+        readTankPeriodicity<Dim>(tank, spacing_, schemes.reLargest(), schemes.particleSpacingAt);
+    if (tank_.periodicity.along(Dim - 1)) {
+        if (tank.found("openTop") && tank_.openTop) {
+            tank.fail("openTop", "the vertical axis is periodic (tank.periodic): the tank has no "
+                                 "bed and no top; remove openTop or set it false");
+        }
+        tank_.openTop = false;
+    }
     // The tank's size is max - min: either corner may be the wrong one.
     const auto failExtent = [&](const std::string& message) {
         tank.failPair("max", "min",
@@ -144,6 +152,12 @@ ParticleGenerator<Dim>::ParticleGenerator(const Dictionary& dict, const MpsSchem
         const Vector<Dim> hi = block.region->upperBound();
         block.wave = readInitialSurface(b, {block.name, lo[0], hi[0], lo[Dim - 1], hi[Dim - 1],
                                             tank_.max[Dim - 1], transport_.g.norm()});
+        if (b.found("taylorGreen")) {
+            // Taylor & Green 1937, centred on the block's lower corner (TaylorGreenVortex.hpp)
+            const Dictionary v = b.subDict("taylorGreen");
+            block.vortex.emplace(v.get("velocity", Range::positive()),
+                                 v.get("wavelength", Range::positive()), lo[0], lo[1]);
+        }
         if (block.pressure == InitialPressure::hydrostatic) {
             Vector<Dim> down = Vector<Dim>::Zero();
             down[Dim - 1] = -1.0;
@@ -403,9 +417,13 @@ ParticleSet<Dim> ParticleGenerator<Dim>::generate() const {
                 u[Dim - 1] += block.wave->verticalVelocity(x[0], x[Dim - 1] - bed);
             }
             // Hydrostatic start: p = rho |g| (surface - z).
-            const double p = block.pressure == InitialPressure::hydrostatic
-                                 ? rhoG * (surface - x[Dim - 1])
-                                 : 0.0;
+            double p = block.pressure == InitialPressure::hydrostatic
+                           ? rhoG * (surface - x[Dim - 1])
+                           : 0.0;
+            if (block.vortex) {
+                u += block.vortex->template velocity<Dim>(x, 0.0, 0.0);
+                p += block.vortex->template pressure<Dim>(x, 0.0, 0.0, transport_.rho);
+            }
             set.add(ParticleKind::fluid, x, u, p);
         }
         Log::info("fluid block '{}': {} particles", block.name, cells.size());

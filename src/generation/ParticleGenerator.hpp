@@ -4,6 +4,7 @@
 #include "generation/FluidRegion.hpp"
 #include "generation/InitialSurface.hpp"
 #include "generation/LatticeBox.hpp"
+#include "motion/TaylorGreenVortex.hpp"
 #include "neighbourSearch/Periodicity.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/TransportProperties.hpp"
@@ -45,6 +46,9 @@ public:
         InitialPressure pressure = InitialPressure::hydrostatic;
         //- A wave on the block (`solitaryWave` or `standingWave`, InitialSurface.hpp), or none.
         std::shared_ptr<const InitialSurface> wave;
+        //- A Taylor-Green vortex in the block (`taylorGreen`), or none: its velocity and
+        //  pressure are added to the block's.
+        std::optional<TaylorGreenVortex> vortex;
     };
 
     //- A prescribed moving body (moved by constant/dynamicMotion.yaml): the lattice cells inside

@@ -49,6 +49,15 @@ PressureEquation<Dim>::PressureEquation(const Dictionary& pressureDict,
             "projection", "compressibility",
             fmt::format("projection: {} takes no compressibility (use 0)", projection_->name()));
     }
+    if (!projection_->solvesTheLaplacian() && freeSurface.name() == "none") {
+        // the variational matrix has no enclosed-cluster treatment (docs/numerics-pressure.md):
+        // without a Dirichlet particle it is singular
+        pressureDict.fail("projection",
+                          fmt::format("projection: {} needs a free surface, and system/"
+                                      "mpsSchemes.yaml sets freeSurface: none; use projection: "
+                                      "standard",
+                                      projection_->name()));
+    }
     pressureDict.checkUnknownKeys();
 
     const auto& d = discretisation;

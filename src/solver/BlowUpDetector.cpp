@@ -33,6 +33,7 @@ BlowUpDetector<Dim>::BlowUpDetector(const ControlDict::BlowUp& settings,
       maxDensity_(settings.maxNumberDensityRatio * n0) {
     double fluidLow = std::numeric_limits<double>::infinity();
     double fluidHigh = -fluidLow;
+    double fastest = 0.0; // the fluid's largest initial speed (a flow started moving)
     for (std::size_t i = 0; i < initial.size(); ++i) {
         const auto& x = initial.positions()[i];
         lower_ = lower_.cwiseMin(x);
@@ -40,14 +41,17 @@ BlowUpDetector<Dim>::BlowUpDetector(const ControlDict::BlowUp& settings,
         if (initial.kinds()[i] == ParticleKind::fluid) {
             fluidLow = std::min(fluidLow, x[Dim - 1]);
             fluidHigh = std::max(fluidHigh, x[Dim - 1]);
+            fastest = std::max(fastest, initial.velocities()[i].norm());
         }
     }
     const Vector<Dim> margin = settings.domainMargin * (upper_ - lower_);
     lower_ -= margin;
     upper_ += margin;
     const double height = std::max(fluidHigh - fluidLow, 0.0);
-    maxVelocity_ = settings.maxVelocity ? *settings.maxVelocity
-                                        : 10.0 * std::sqrt(2.0 * g * std::max(height, 1e-3));
+    // Ten times the free-fall speed over the fluid's height, or its fastest start without gravity.
+    const double freeFall = std::sqrt(2.0 * g * std::max(height, 1e-3));
+    maxVelocity_ =
+        settings.maxVelocity ? *settings.maxVelocity : 10.0 * std::max(freeFall, fastest);
 }
 
 template <int Dim>

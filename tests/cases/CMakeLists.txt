@@ -37,7 +37,7 @@ mps_bad_input_tests(badInputStudy mpsStudy)
 
 # Every scalar key of every tutorial dictionary, given a value of the wrong type, is reported by
 # the application that reads it (file, line, key) in -dry-run: tests/cases/checkEveryKey.
-foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup standingWave)
+foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup standingWave taylorGreen)
     add_test(NAME everyKey.${tutorial}.generateParticlesDict
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKey $<TARGET_FILE:mpsGenerateParticles>
                 ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} system/generateParticlesDict.yaml)
@@ -56,7 +56,7 @@ endforeach()
 # Every number of every tutorial dictionary, given a non-finite value (refused), or -1, 0 or 1e30
 # (accepted or refused with the accepted range, as the reviewed everyKeyRange/<tutorial>/
 # <dictionary>.expected says), in -dry-run: tests/cases/checkEveryKeyRange.
-foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup standingWave)
+foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup standingWave taylorGreen)
     set(expected ${CMAKE_CURRENT_SOURCE_DIR}/everyKeyRange/${tutorial})
     add_test(NAME everyKeyRange.${tutorial}.generateParticlesDict
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKeyRange $<TARGET_FILE:mpsGenerateParticles>
@@ -81,7 +81,7 @@ endforeach()
 # naming the file and the key, as the reviewed everyKeyMisspelt/ and everyKeyMissing/<tutorial>/
 # <dictionary>.expected say: tests/cases/checkEveryKeyMisspelt and checkEveryKeyMissing.
 foreach(kind Misspelt Missing)
-    foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup standingWave)
+    foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup standingWave taylorGreen)
         set(expected ${CMAKE_CURRENT_SOURCE_DIR}/everyKey${kind}/${tutorial})
         add_test(NAME everyKey${kind}.${tutorial}.generateParticlesDict
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkEveryKey${kind}
@@ -106,7 +106,7 @@ endforeach()
 # cost about 15 minutes of one core (every accepted change checks each swept value with the
 # generator and the solver): labelled studySweep, run by .ci/run after ./Alltest, which leaves
 # them out (ctest -L studySweep in build/release runs them).
-foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup standingWave)
+foreach(tutorial damBreak scottRussellWaveGenerator solitaryWaveRunup standingWave taylorGreen)
     file(GLOB studies RELATIVE ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
          ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/system/study*.yaml)
     foreach(study IN LISTS studies)
@@ -151,6 +151,9 @@ add_test(NAME tutorial.damBreak.generate
 add_test(NAME tutorial.standingWave.generate
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTutorialGenerate
             $<TARGET_FILE:mpsGenerateParticles> ${PROJECT_SOURCE_DIR}/tutorials/standingWave)
+add_test(NAME tutorial.taylorGreen.generate
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTutorialGenerate
+            $<TARGET_FILE:mpsGenerateParticles> ${PROJECT_SOURCE_DIR}/tutorials/taylorGreen)
 
 # The dam-break validation script: exact errors of synthetic surge fronts, and a PNG plot.
 add_test(NAME tutorial.damBreak.compareFront
@@ -159,6 +162,10 @@ add_test(NAME tutorial.damBreak.compareFront
 # The standing-wave script: the period and the decay of synthetic gauge tables.
 add_test(NAME tutorial.standingWave.standingWave
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkStandingWave ${PROJECT_SOURCE_DIR}/tutorials/standingWave)
+
+# The Taylor-Green script: the decay fit and the errors of a synthetic table.
+add_test(NAME tutorial.taylorGreen.taylorGreen
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTaylorGreen ${PROJECT_SOURCE_DIR}/tutorials/taylorGreen)
 
 # The dam-break impact-noise script: the noise and peaks of synthetic probe tables.
 add_test(NAME tutorial.damBreak.impactNoise

@@ -61,6 +61,25 @@ TEST(FreeSurface, HalfPlaneFlagsTheTopRowOnly) {
     }
 }
 
+TEST(FreeSurface, NoneFlagsNothingWhereNumberDensityWouldFlagTheEdges) {
+    // The half plane of the test above: its top row and side edges are below beta n0, and
+    // `none` (a fluid that fills its domain) flags none of them.
+    const auto schemes = test::schemes2("KF5");
+    auto set = test::latticeSet(21, 10, [](int, int) { return ParticleKind::fluid; });
+    const auto list = test::neighbourList(set, schemes.reLargest());
+    test::updateNumberDensity(set, list, schemes);
+    std::vector<std::uint8_t> surface(set.size(), 7);
+    const auto none = criterionFrom("freeSurface: none\n");
+    EXPECT_EQ(none->name(), "none");
+    none->mark(set, test::pairsOf(list, schemes), surface);
+    EXPECT_EQ(std::count(surface.begin(), surface.end(), std::uint8_t{0}),
+              static_cast<long>(surface.size()));
+    EXPECT_EQ(criterionFrom("freeSurface: {criterion: none}\n")->name(), "none");
+    // It has no coefficients: beta is an unknown key.
+    EXPECT_NE(errorOf("freeSurface: {criterion: none, beta: 0.9}\n").find("beta"),
+              std::string::npos);
+}
+
 TEST(FreeSurface, DummiesNeverAndExposedWallsAlways) {
     // An open tank filled to 6 of 10 rows: the wall columns above the water see air on one side
     // (exposed, flagged: they become Dirichlet), the walls below the water are complete. The

@@ -127,12 +127,43 @@ TEST(ParticleGeneratorPeriodic, BadPeriodsAreReportedAtTheirKey) {
     EXPECT_NE(tooShort.find("shorter than two of the largest effective radius"), std::string::npos)
         << tooShort;
     EXPECT_EQ(errorOf(channel(", periodic: [x]", "[0.7, 0.6]")), ""); // 7 spacings: enough
-    EXPECT_NE(errorOf(channel(", periodic: [y]")).find("vertical (last) axis"), std::string::npos);
+    // 0.6 high against 2 x 3.1 spacings: the vertical axis is checked as the others.
+    EXPECT_NE(errorOf(channel(", periodic: [y]")).find("the period along y"), std::string::npos);
     EXPECT_NE(errorOf(channel(", periodic: [x, x]")).find("listed twice"), std::string::npos);
     EXPECT_NE(errorOf(channel(", periodic: [z]")).find("unknown axis 'z'"), std::string::npos);
     EXPECT_NE(errorOf(channel(", periodic: x")).find("periodic"), std::string::npos);
     // An empty list is no periodic axis.
     EXPECT_EQ(errorOf(channel(", periodic: []")), "");
+}
+
+TEST(ParticleGeneratorPeriodic, ABoxPeriodicBothWaysHasNoWallsAndAFullLatticeEverywhere) {
+    // The Taylor-Green tutorial's domain: 1.0 x 1.0, periodic along x and y.
+    const std::string box = "tank: {min: [0, 0], max: [1.0, 1.0], periodic: [x, y]}\n"
+                            "fluid:\n  - {min: [0, 0], max: [1.0, 1.0], pressure: zero, "
+                            "taylorGreen: {velocity: 2.0, wavelength: 1.0}}\n";
+    Log::setQuiet(true);
+    const Generator g(box);
+    g.dict.checkUnknownKeys();
+    auto set = g.generator.generate();
+    fillNumberDensity(set, g.s, g.generator.tank().periodicity);
+    Log::setQuiet(false);
+    ASSERT_EQ(set.size(), 100u);
+    EXPECT_EQ(set.count(ParticleKind::fluid), 100u);
+    const double n0 = set.numberDensity()[0];
+    const TaylorGreenVortex vortex(2.0, 1.0);
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        EXPECT_NEAR(set.numberDensity()[i], n0, 1e-12 * n0) << "particle " << i;
+        const auto& x = set.positions()[i];
+        const Vector<2> u = vortex.velocity<2>(x, 0.0, 0.0);
+        EXPECT_EQ(set.velocities()[i], u) << "particle " << i;
+        EXPECT_DOUBLE_EQ(set.pressure()[i], vortex.pressure<2>(x, 0.0, 0.0, 1000.0));
+    }
+    // u = -U cos(kx) sin(ky) at the lattice site (0.05, 0.25): -2 cos(pi/10) sin(pi/2).
+    EXPECT_NEAR(set.velocities()[20][0], -2.0 * std::cos(0.1 * M_PI), 1e-14);
+    // A periodic vertical axis has no top: openTop: true contradicts it, at its key.
+    const auto open = errorOf("tank: {min: [0, 0], max: [1.0, 1.0], periodic: [x, y], "
+                              "openTop: true}\nfluid:\n  - {min: [0, 0], max: [1.0, 1.0]}\n");
+    EXPECT_NE(open.find("key 'tank.openTop'"), std::string::npos) << open;
 }
 
 TEST(ParticleGeneratorPeriodic, TheSolverReadsThePeriodFromTheSameKey) {
