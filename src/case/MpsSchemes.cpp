@@ -1,11 +1,14 @@
 #include "case/MpsSchemes.hpp"
 
 #include "core/Dictionary.hpp"
+#include "kernels/HigherOrderLaplacianWeight.hpp"
+#include "kernels/RationalKernel.hpp"
 #include "operators/CorrectedGradient.hpp"
 #include "operators/Gradient.hpp"
 
 #include <algorithm>
 #include <array>
+#include <fmt/core.h>
 
 namespace mps {
 
@@ -33,8 +36,23 @@ MpsSchemes<Dim> MpsSchemes<Dim>::read(const Dictionary& dict) {
     s.radiiInSpacings.numberDensity = radii.getOrDefault("numberDensity", 2.1, radius);
     s.radiiInSpacings.gradient = radii.getOrDefault("gradient", 2.1, radius);
     s.radiiInSpacings.laplacian = radii.getOrDefault("laplacian", 3.1, radius);
-    s.discretisation = std::make_unique<const Discretisation<Dim>>(*s.kernel, s.particleSpacing,
-                                                                   s.radiiInSpacings, s.lattice);
+    // The Laplacian of eq (8) (pressure matrix and viscous term): standard (KO96) or HL
+    // (Khayyer & Gotoh 2010), whose verified form is KF5's in 2D (HigherOrderLaplacianWeight.hpp).
+    static const std::array<std::string, 2> laplacians{"standard", "higherOrder"};
+    if (dict.getChoiceOrDefault("laplacian", laplacians, "standard") == "higherOrder") {
+        const auto* rational = dynamic_cast<const RationalKernel*>(s.kernel.get());
+        if (Dim != 2 || rational == nullptr) {
+            dict.fail("laplacian",
+                      fmt::format("laplacian: higherOrder (Khayyer & Gotoh 2010) is verified for "
+                                  "KF5 in 2D only; this case has {} in {}D: use laplacian: "
+                                  "standard or kernel: KF5",
+                                  s.kernel->name(), Dim));
+        }
+        s.laplacianWeight =
+            std::make_unique<HigherOrderLaplacianWeight>(rational->minDistanceRatio());
+    }
+    s.discretisation = std::make_unique<const Discretisation<Dim>>(
+        *s.kernel, s.particleSpacing, s.radiiInSpacings, s.lattice, s.laplacianWeight.get());
 
     // Pressure gradient (eqs 6-7). Default minimumPressure: CMPS (eq 7) gives zero for a linear
     // field in the bulk (docs/numerics-operators.md, "Gradient"), so it cannot hold still water up.

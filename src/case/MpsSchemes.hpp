@@ -26,6 +26,8 @@ struct MpsSchemes {
     std::string particleSpacingAt; // where it is written (file:line:col), for messages
     Lattice lattice = Lattice::square;
     std::unique_ptr<Kernel> kernel;
+    //- eq (8)'s pair weight when it is not the kernel's (`laplacian: higherOrder`), or null.
+    std::unique_ptr<Kernel> laplacianWeight;
     EffectiveRadii radiiInSpacings;
     //- The kernel, radii, n0 and lambda of every operator (of *kernel, which it refers to).
     std::unique_ptr<const Discretisation<Dim>> discretisation;

@@ -3,6 +3,7 @@
 #include "kernels/BelytschkoQuarticKernel.hpp"
 #include "kernels/CubicSplineKernel.hpp"
 #include "kernels/GaussianKernel.hpp"
+#include "kernels/HigherOrderLaplacianWeight.hpp"
 #include "kernels/Kernel.hpp"
 #include "kernels/KoshizukaOkaKernel.hpp"
 #include "kernels/QuarticSplineKernel.hpp"
@@ -24,7 +25,8 @@ enum class KernelType : std::uint8_t {
     belytschkoQuartic,
     koshizukaOka,
     rational,
-    cubicSpline
+    cubicSpline,
+    higherOrderLaplacian
 };
 
 inline KernelType kernelTypeOf(const Kernel& kernel) {
@@ -46,6 +48,9 @@ inline KernelType kernelTypeOf(const Kernel& kernel) {
     if (dynamic_cast<const CubicSplineKernel*>(&kernel) != nullptr) {
         return KernelType::cubicSpline;
     }
+    if (dynamic_cast<const HigherOrderLaplacianWeight*>(&kernel) != nullptr) {
+        return KernelType::higherOrderLaplacian;
+    }
     return KernelType::other;
 }
 
@@ -65,6 +70,8 @@ decltype(auto) withKernelType(const Kernel& kernel, KernelType type, F&& f) {
         return f(static_cast<const RationalKernel&>(kernel));
     case KernelType::cubicSpline:
         return f(static_cast<const CubicSplineKernel&>(kernel));
+    case KernelType::higherOrderLaplacian:
+        return f(static_cast<const HigherOrderLaplacianWeight&>(kernel));
     case KernelType::other:
         break;
     }

@@ -33,8 +33,10 @@ struct OperatorRadius {
 template <int Dim>
 class Discretisation {
 public:
+    //- laplacianWeight: the pair weight of eq (8)'s sum when it is not the kernel (the
+    //  higher-order Laplacian's, HigherOrderLaplacianWeight), or nullptr; kept by reference.
     Discretisation(const Kernel& kernel, double spacing, const EffectiveRadii& radiiInSpacings,
-                   Lattice lattice = Lattice::square);
+                   Lattice lattice = Lattice::square, const Kernel* laplacianWeight = nullptr);
 
     const Kernel& kernel() const { return *kernel_; }
     //- f(the kernel as its own class): a pair loop inside f calls its weight() and derivative()
@@ -42,6 +44,12 @@ public:
     template <class F>
     decltype(auto) withKernel(F&& f) const {
         return withKernelType(*kernel_, kernelType_, f);
+    }
+    //- The same with eq (8)'s pair weight: the kernel, or the higher-order Laplacian's.
+    const Kernel& laplacianWeight() const { return *laplacianWeight_; }
+    template <class F>
+    decltype(auto) withLaplacianWeight(F&& f) const {
+        return withKernelType(*laplacianWeight_, laplacianWeightType_, f);
     }
     double spacing() const { return spacing_; }
     Lattice lattice() const { return lattice_; }
@@ -59,10 +67,12 @@ public:
     }
 
 private:
-    OperatorRadius at(double radiusInSpacings) const;
+    OperatorRadius at(const Kernel& weight, double radiusInSpacings) const;
 
     const Kernel* kernel_;
     KernelType kernelType_;
+    const Kernel* laplacianWeight_;
+    KernelType laplacianWeightType_;
     double spacing_;
     EffectiveRadii radii_;
     Lattice lattice_;

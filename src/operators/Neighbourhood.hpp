@@ -43,25 +43,27 @@ public:
     //- visit(j, w(r_ij)) for particle i's neighbours within re_n, eq (3).
     template <class Visit>
     void forNumberDensityPairs(std::size_t i, Visit&& visit) const {
-        forPairs<false>(i, discretisation_->numberDensity().re, visit);
+        forPairs<false, false>(i, discretisation_->numberDensity().re, visit);
     }
-    //- visit(j, w(r_ij)) for particle i's neighbours within re_lap, eq (8).
+    //- visit(j, w(r_ij)) for particle i's neighbours within re_lap, eq (8); w is the
+    //  higher-order Laplacian's weight where the case takes it (Discretisation::laplacianWeight).
     template <class Visit>
     void forLaplacianPairs(std::size_t i, Visit&& visit) const {
-        forPairs<false>(i, discretisation_->laplacian().re, visit);
+        forPairs<false, true>(i, discretisation_->laplacian().re, visit);
     }
     //- visit(j, w(r_ij) / r_ij^2) for particle i's neighbours at 0 < r < re_grad, eqs (6)-(7).
     template <class Visit>
     void forGradientPairs(std::size_t i, Visit&& visit) const {
-        forPairs<true>(i, discretisation_->gradient().re, visit);
+        forPairs<true, false>(i, discretisation_->gradient().re, visit);
     }
 
 private:
-    template <bool OverSquare, class Visit>
+    //- The loop, on the kernel's own class (or the Laplacian's weight's, LaplacianWeight).
+    template <bool OverSquare, bool LaplacianWeight, class Visit>
     void forPairs(std::size_t i, double re, Visit& visit) const {
         const auto neighbours = list_->of(i);
         const auto distances = list_->distancesOf(i);
-        discretisation_->withKernel([&](const auto& kernel) {
+        const auto loop = [&](const auto& kernel) {
             for (std::size_t k = 0; k < distances.size(); ++k) {
                 const double r = distances[k];
                 if constexpr (OverSquare) {
@@ -73,7 +75,12 @@ private:
                     visit(static_cast<std::size_t>(neighbours[k]), kernel.weight(r, re));
                 }
             }
-        });
+        };
+        if constexpr (LaplacianWeight) {
+            discretisation_->withLaplacianWeight(loop);
+        } else {
+            discretisation_->withKernel(loop);
+        }
     }
     double radius(Kind kind) const;
 

@@ -1,9 +1,11 @@
 #include "OperatorTestPairs.hpp"
+#include "case/MpsSchemes.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "kernels/BelytschkoQuarticKernel.hpp"
 #include "kernels/CubicSplineKernel.hpp"
 #include "kernels/GaussianKernel.hpp"
+#include "kernels/HigherOrderLaplacianWeight.hpp"
 #include "kernels/KoshizukaOkaKernel.hpp"
 #include "kernels/QuarticSplineKernel.hpp"
 #include "kernels/RationalKernel.hpp"
@@ -16,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <gtest/gtest.h>
 #include <memory>
 #include <random>
@@ -215,6 +218,54 @@ TEST(Laplacian, QuadraticFieldExactIn3D) {
     std::vector<double> lap(r2.size());
     laplacian<3>(test::TestPairs<3>(cube.list, kf5, re, l0).pairs, r2, lap);
     EXPECT_NEAR(lap[cube.index({4, 4, 4})], 6.0, 1e-10); // 2d, d = 3; tolerance as in 2D
+}
+
+TEST(Laplacian, HigherOrderWeightIsThreeReOverRCubedAndExactForQuadraticsOnTheLattice) {
+    // Khayyer & Gotoh 2010's pair weight for KF5 in 2D, w'' - w'/r = 3 re / r^3, clamped as KF5.
+    const double re = 3.1 * l0;
+    const HigherOrderLaplacianWeight hl(RationalKernel::defaultMinDistanceRatio);
+    EXPECT_DOUBLE_EQ(hl.weight(l0, re), 3.0 * re / (l0 * l0 * l0));
+    EXPECT_DOUBLE_EQ(hl.weight(1e-9 * l0, re), hl.weight(0.01 * re, re)); // the clamp
+    EXPECT_EQ(hl.weight(re, re), 0.0);
+    const double h = 1e-6 * l0;
+    EXPECT_NEAR(hl.derivative(l0, re), (hl.weight(l0 + h, re) - hl.weight(l0 - h, re)) / (2 * h),
+                1e-6 * std::abs(hl.derivative(l0, re)));
+    // With its own lattice n0 and lambda, the sum is exact for |x|^2 and x^2 on the lattice (the
+    // argument of the test above, with K for w), and at 3.1 l0 it weighs the nearest pairs more:
+    // a smaller lambda than KF5's.
+    const RationalKernel kf5;
+    const auto lattice = makeLattice<2>({15, 15}, re);
+    const auto r2 = field<2>(lattice.x, [](const Vector<2>& p) { return p.squaredNorm(); });
+    const auto x2 = field<2>(lattice.x, [](const Vector<2>& p) { return p.x() * p.x(); });
+    const auto x1 = field<2>(lattice.x, [](const Vector<2>& p) { return 3.0 * p.x() - p.y(); });
+    const test::TestPairs<2> withHL(lattice.list, kf5, re, l0, mps::Lattice::square, &hl);
+    const test::TestPairs<2> standard(lattice.list, kf5, re, l0);
+    EXPECT_LT(withHL.discretisation.laplacian().lambda, standard.discretisation.laplacian().lambda);
+    EXPECT_EQ(withHL.discretisation.numberDensity().n0, standard.discretisation.numberDensity().n0);
+    std::vector<double> lapR2(r2.size()), lapX2(r2.size()), lapX1(r2.size());
+    laplacian<2>(withHL.pairs, r2, lapR2);
+    laplacian<2>(withHL.pairs, x2, lapX2);
+    laplacian<2>(withHL.pairs, x1, lapX1);
+    int checked = 0;
+    for (std::size_t i = 0; i < r2.size(); ++i) {
+        if (lattice.interior(i, 4)) {
+            ++checked;
+            EXPECT_NEAR(lapR2[i], 4.0, 1e-9) << "particle " << i;
+            EXPECT_NEAR(lapX2[i], 2.0, 1e-9) << "particle " << i;
+            EXPECT_NEAR(lapX1[i], 0.0, 1e-9) << "particle " << i;
+        }
+    }
+    EXPECT_EQ(checked, 49);
+    // On a jittered set the two Laplacians differ: HL is a different operator, not a rescaling.
+    const auto jittered = makeLattice<2>({15, 15}, re, 0.1);
+    const auto r2j = field<2>(jittered.x, [](const Vector<2>& p) { return p.squaredNorm(); });
+    const test::TestPairs<2> hlJ(jittered.list, kf5, re, l0, mps::Lattice::square, &hl);
+    const test::TestPairs<2> stJ(jittered.list, kf5, re, l0);
+    std::vector<double> a(r2j.size()), b(r2j.size());
+    laplacian<2>(hlJ.pairs, r2j, a);
+    laplacian<2>(stJ.pairs, r2j, b);
+    const std::size_t centre = jittered.index({7, 7});
+    EXPECT_GT(std::abs(a[centre] - b[centre]), 1e-3);
 }
 
 TEST(Laplacian, RejectsShortList) {
@@ -490,4 +541,35 @@ TEST(GradientScheme, SelectedFromDictionary) {
             EXPECT_NE(message.find(name), std::string::npos) << message;
         }
     }
+}
+
+TEST(Laplacian, HigherOrderIsSelectedInMpsSchemesForKF5In2DOnly) {
+    const auto read2 = [](const std::string& text) {
+        return MpsSchemes<2>::read(
+            Dictionary::fromString("particleSpacing: 0.01\n" + text, "system/mpsSchemes.yaml"));
+    };
+    const auto standard = read2("kernel: KF5\n");
+    EXPECT_EQ(&standard.discretisation->laplacianWeight(), standard.kernel.get());
+    const auto hl = read2("kernel: KF5\nlaplacian: higherOrder\n");
+    EXPECT_EQ(hl.discretisation->laplacianWeight().name(), "HL(KF5)");
+    EXPECT_EQ(hl.discretisation->kernel().name(), "KF5"); // n and the gradient keep KF5
+    const auto message = [](const std::function<void()>& read) {
+        try {
+            read();
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const auto kf6 = message([&] { read2("kernel: KF6\nlaplacian: higherOrder\n"); });
+    EXPECT_NE(kf6.find("key 'laplacian'"), std::string::npos) << kf6;
+    EXPECT_NE(kf6.find("KF5 in 2D only"), std::string::npos) << kf6;
+    const auto threeD = message([] {
+        MpsSchemes<3>::read(
+            Dictionary::fromString("particleSpacing: 0.01\nkernel: KF5\nlaplacian: higherOrder\n",
+                                   "system/mpsSchemes.yaml"));
+    });
+    EXPECT_NE(threeD.find("in 3D"), std::string::npos) << threeD;
+    EXPECT_NE(message([&] { read2("kernel: KF5\nlaplacian: HL\n"); }).find("standard"),
+              std::string::npos);
 }

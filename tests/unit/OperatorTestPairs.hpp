@@ -18,8 +18,9 @@ struct TestPairs {
     Neighbourhood<Dim> pairs;
 
     TestPairs(const NeighbourList& list, const Kernel& kernel, double re, double l0,
-              Lattice lattice = Lattice::square)
-        : discretisation(kernel, l0, {re / l0, re / l0, re / l0}, lattice), pairs(discretisation) {
+              Lattice lattice = Lattice::square, const Kernel* laplacianWeight = nullptr)
+        : discretisation(kernel, l0, {re / l0, re / l0, re / l0}, lattice, laplacianWeight),
+          pairs(discretisation) {
         pairs.update(list);
     }
     TestPairs(const TestPairs&) = delete;
