@@ -25,6 +25,9 @@ gradient: minimumPressure
 # Khayyer & Gotoh's (2011) corrective matrix around the gradient: false | true
 # (docs/numerics-operators.md, "Gradient correction"); off: it did not lower the impact noise.
 gradientCorrection: false
+# eq (8)'s Laplacian (pressure matrix, viscous term): standard | higherOrder (Khayyer & Gotoh
+# 2010, KF5 in 2D only; docs/numerics-operators.md); standard: HL left the impact noise as it was (docs/validation-damBreak.md).
+laplacian: standard
 
 # Free-surface particles (p = 0, Dirichlet): number density below beta n0 (Koshizuka & Oka 1996).
 freeSurface: {criterion: numberDensity, beta: 0.97}

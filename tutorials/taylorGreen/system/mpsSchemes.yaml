@@ -15,6 +15,9 @@ effectiveRadius:
 gradient: minimumPressure
 # Khayyer & Gotoh's (2011) corrective matrix around the gradient: false | true
 gradientCorrection: false
+# eq (8)'s Laplacian (pressure matrix, viscous term): standard | higherOrder (Khayyer & Gotoh
+# 2010, KF5 in 2D only; docs/numerics-operators.md); standard: HL loses more energy here (docs/validation-taylorGreen.md).
+laplacian: standard
 
 # The fluid fills the periodic box: no particle is on a free surface (docs/numerics-pressure.md).
 freeSurface: none
