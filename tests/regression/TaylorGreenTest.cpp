@@ -1,9 +1,10 @@
 // The Taylor-Green tutorial (tutorials/taylorGreen: periodic unit square, U = 1 m/s, Re = 100,
-// 100 x 100 particles, Xu's shifting) to t = 0.5 s: its figures against the exact vortex, pinned
-// (docs/validation-taylorGreen.md). Measured on this build: energyError -10.8% and velocityError
-// 6.4% at 0.5 s. The bands (+-2.5 points, +-2 points) hold the figure as the numerics stand and
-// trip when a scheme change moves it by about a fifth of its size; the run is deterministic on
-// any thread count, so they do not have to absorb noise.
+// 100 x 100 particles, the corrected standard gradient and Lind's shifting) to t = 0.5 s: its
+// figures against the exact vortex, pinned (docs/validation-taylorGreen.md). Measured on this
+// build: energyError -5.0% and velocityError 7.3% at 0.5 s. The energy band, +-1.2 points, holds
+// the figure as the numerics stand and excludes the next-best settings of the tutorial's
+// studySchemes (-6.4% to -8.1% at 0.5 s); the velocity band is +-2 points. The run gives the same
+// bits on one and two threads, so the bands do not have to absorb noise.
 
 #include "ScratchCase.hpp"
 
@@ -47,8 +48,8 @@ TEST(TaylorGreenTutorial, KeepsItsEnergyAndVelocityFiguresToHalfASecond) {
     ASSERT_EQ(c.solve(), 0);
     const Row r = lastRow(c.read("postProcessing/vortex/0/vortex.csv"));
     EXPECT_NEAR(r.time, 0.5, 1e-9);
-    EXPECT_NEAR(r.energyError, -0.108, 0.025);
-    EXPECT_NEAR(r.velocityError, 0.064, 0.02);
+    EXPECT_NEAR(r.energyError, -0.050, 0.012);
+    EXPECT_NEAR(r.velocityError, 0.073, 0.02);
     // the numerical part of the decay is a loss: never more energy than the exact vortex's
     EXPECT_LT(r.kinetic, r.exactKinetic);
 }

@@ -11,10 +11,12 @@ effectiveRadius:
   gradient: 2.1        # eqs (6)-(7)
   laplacian: 3.1       # eq (8): viscosity and pressure Poisson equation
 
-# Pressure gradient: standard (eq 6) | minimumPressure | CMPS (eq 7, Khayyer & Gotoh 2008)
-gradient: minimumPressure
-# Khayyer & Gotoh's (2011) corrective matrix around the gradient: false | true
-gradientCorrection: false
+# Pressure gradient: standard (eq 6) | minimumPressure | CMPS (eq 7, Khayyer & Gotoh 2008), with
+# Khayyer & Gotoh's (2011) corrective matrix (gradientCorrection: false | true). The corrected
+# standard gradient with Lind's shifting is the best of the 36 settings of
+# system/studySchemes.yaml here (docs/validation-taylorGreen.md); CMPS does not run this flow.
+gradient: standard
+gradientCorrection: true
 # eq (8)'s Laplacian (pressure matrix, viscous term): standard | higherOrder (Khayyer & Gotoh
 # 2010, KF5 in 2D only; docs/numerics-operators.md); standard: HL loses more energy here (docs/validation-taylorGreen.md).
 laplacian: standard
@@ -24,7 +26,7 @@ freeSurface: none
 
 collision: {enabled: false}
 
-# Particle shifting after each step: none | Xu | Lind (docs/numerics-shifting.md). Xu: without
-# shifting the particles bunch along the vortices' stretching lines and the run stops at 0.25 s
+# Particle shifting after each step: none | Xu | Lind (docs/numerics-shifting.md). Without
+# shifting the particles bunch along the vortices' stretching lines and the run stops by 0.25 s
 # (docs/validation-taylorGreen.md).
-shifting: Xu
+shifting: Lind
