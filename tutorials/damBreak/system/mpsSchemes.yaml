@@ -26,7 +26,7 @@ gradient: minimumPressure
 # (docs/numerics-operators.md, "Gradient correction"); off: it did not lower the impact noise.
 gradientCorrection: false
 # eq (8)'s Laplacian (pressure matrix, viscous term): standard | higherOrder (Khayyer & Gotoh
-# 2010, KF5 in 2D only; docs/numerics-operators.md); standard: HL left the impact noise as it was (docs/validation-damBreak.md).
+# 2010, KF5 in 2D; docs/numerics-operators.md); standard: HL left the impact noise as it was.
 laplacian: standard
 
 # Free-surface particles (p = 0, Dirichlet): number density below beta n0 (Koshizuka & Oka 1996).

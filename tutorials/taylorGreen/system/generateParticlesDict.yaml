@@ -4,7 +4,7 @@
 #   u = -U cos(2 pi x / L) sin(2 pi y / L),  v = U sin(2 pi x / L) cos(2 pi y / L),
 #   p = -rho U^2 / 4 (cos(4 pi x / L) + cos(4 pi y / L)).
 # With nu = 0.01 m^2/s (constant/transportProperties.yaml), Re = U L / nu = 100: the kinetic
-# energy decays as exp(-16 pi^2 t / Re). Lengths in metres; the spacing is in system/mpsSchemes.yaml.
+# energy decays as exp(-16 pi^2 t / Re). Lengths in metres; the spacing: system/mpsSchemes.yaml.
 
 tank:
   min: [0.0, 0.0]

@@ -18,7 +18,7 @@ effectiveRadius:
 gradient: standard
 gradientCorrection: true
 # eq (8)'s Laplacian (pressure matrix, viscous term): standard | higherOrder (Khayyer & Gotoh
-# 2010, KF5 in 2D only; docs/numerics-operators.md); standard: HL loses more energy here (docs/validation-taylorGreen.md).
+# 2010, KF5 in 2D; docs/numerics-operators.md); standard: HL loses more energy here.
 laplacian: standard
 
 # The fluid fills the periodic box: no particle is on a free surface (docs/numerics-pressure.md).
