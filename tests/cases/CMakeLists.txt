@@ -163,6 +163,9 @@ add_test(NAME tutorial.damBreak.compareFront
 add_test(NAME tutorial.standingWave.standingWave
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkStandingWave ${PROJECT_SOURCE_DIR}/tutorials/standingWave)
 
+# The accuracy cases' scripts (tests/cases/flatBedSolitary, stillTankSquare) on synthetic tables.
+add_test(NAME case.validationScripts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkCaseScripts)
+
 # The Taylor-Green script: the decay fit and the errors of a synthetic table.
 add_test(NAME tutorial.taylorGreen.taylorGreen
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTaylorGreen ${PROJECT_SOURCE_DIR}/tutorials/taylorGreen)
