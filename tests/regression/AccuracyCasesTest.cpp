@@ -5,35 +5,12 @@
 
 #include "ScratchCase.hpp"
 
-#include <cstdio>
-#include <sstream>
+#include <algorithm>
 #include <string>
-#include <vector>
 
 using namespace mps;
+using mps::test::csvRows;
 using mps::test::ScratchCase;
-
-namespace {
-
-//- The rows of a CSV table (comment and header lines skipped), each as its numbers.
-std::vector<std::vector<double>> rowsOf(const std::string& table) {
-    std::vector<std::vector<double>> rows;
-    std::istringstream in(table);
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#' || line.rfind("time", 0) == 0) {
-            continue;
-        }
-        std::vector<double> row;
-        std::istringstream fields(line);
-        for (std::string field; std::getline(fields, field, ',');) {
-            row.push_back(std::stod(field));
-        }
-        rows.push_back(row);
-    }
-    return rows;
-}
-
-} // namespace
 
 TEST(AccuracyCases, StillTankOnTheSquareLatticeMovesAsMeasured) {
     // tests/cases/stillTankSquare to 2 s: from 1 s on the largest speed is 0.278 sqrt(gH) and
@@ -44,7 +21,7 @@ TEST(AccuracyCases, StillTankOnTheSquareLatticeMovesAsMeasured) {
     ASSERT_EQ(c.solve(), 0);
     double fastest = 0.0, rms = 0.0;
     int count = 0;
-    for (const auto& row : rowsOf(c.read("postProcessing/still/0/still.csv"))) {
+    for (const auto& row : csvRows(c.read("postProcessing/still/0/still.csv"))) {
         ASSERT_EQ(row.size(), 6u);
         if (row[0] >= 1.0) { // time, maxSpeed, speedRatio, bottomError, rmsError, profileRms
             fastest = std::max(fastest, row[2]);
@@ -64,7 +41,7 @@ TEST(AccuracyCases, FlatBedSolitaryWaveKeepsItsMeasuredHeight) {
     c.edit("system/controlDict.yaml", "endTime: 1.0 ", "endTime: 0.3 ");
     c.generate();
     ASSERT_EQ(c.solve(), 0);
-    const auto rows = rowsOf(c.read("postProcessing/wave/0/wave.csv"));
+    const auto rows = csvRows(c.read("postProcessing/wave/0/wave.csv"));
     ASSERT_GT(rows.size(), 100u);
     const auto& first = rows.front(); // time, amplitude, crest, lengthScale, ...
     const auto& last = rows.back();

@@ -13,6 +13,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace mps::test {
 
@@ -82,6 +83,25 @@ public:
 private:
     std::filesystem::path dir_;
 };
+
+//- The rows of a CSV table (comment lines and the "time,..." header skipped), each as its
+//  numbers: how the tests read a function object's table.
+inline std::vector<std::vector<double>> csvRows(const std::string& table) {
+    std::vector<std::vector<double>> rows;
+    std::istringstream in(table);
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#' || line.rfind("time", 0) == 0) {
+            continue;
+        }
+        std::vector<double> row;
+        std::istringstream fields(line);
+        for (std::string field; std::getline(fields, field, ',');) {
+            row.push_back(std::stod(field));
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
 
 inline std::filesystem::path sourceDir() {
     return MPS_SOURCE_DIR;
